@@ -37,16 +37,19 @@ def test_process_pool_matches_serial():
 
 
 def test_auto_backend_uses_dask_when_installed_else_processes(monkeypatch):
-    import uvswarm.campaign as camp
+    import uvswarm.campaign_exec as ex
 
     chosen = []
-    monkeypatch.setattr(camp, "_run_dask", lambda *a: chosen.append("dask") or [])
-    monkeypatch.setattr(camp, "_run_pool", lambda *a: chosen.append("processes") or [])
+    monkeypatch.setattr(ex, "_run_dask", lambda *a: chosen.append("dask"))
+    monkeypatch.setattr(ex, "_run_pool", lambda *a: chosen.append("processes"))
     run_tasks([Task("head_on", "uavf", 0)] * 2, n_workers=2, progress=False)
     assert chosen == (["dask"] if HAVE_DASK else ["processes"])
-    monkeypatch.setattr(camp, "_have_dask", lambda: False)
+    assert ex.resolve_backend("auto")[0] == chosen[0]
+    monkeypatch.setattr(ex, "have_dask", lambda: False)
     run_tasks([Task("head_on", "uavf", 0)] * 2, n_workers=2, progress=False)
     assert chosen[-1] == "processes"
+    assert ex.resolve_backend("auto") == (
+        "processes", "auto: dask.distributed is not installed (pip install 'uvswarm[campaign]')")
     with pytest.raises(ValueError, match="needs dask.distributed"):
         run_tasks([Task("head_on", "uavf", 0)], backend="dask", progress=False)
 

@@ -1,21 +1,22 @@
 """Monte Carlo campaigns: many encounters (scenario x planner x seed, optional random
 perturbation of the starts), one task each, run on Dask or a local process pool.
 
-Backends: ``dask`` (an existing cluster via ``scheduler`` address, else a
-``dask.distributed.LocalCluster``; the optional ``campaign`` extra), ``processes``
+Backends (:mod:`uvswarm.campaign_exec`): ``dask`` (an existing cluster via ``scheduler``
+address, else a ``dask.distributed.LocalCluster``; the ``campaign`` extra), ``processes``
 (``concurrent.futures.ProcessPoolExecutor``), ``serial``; ``auto`` picks dask when it is
-installed, else processes. Each task returns its metrics (and the full Result only when asked),
-so a campaign ships kilobytes per run back to the client.
+installed, else processes, and says so. Each task returns its metrics (and the full Result only
+when asked), so a campaign ships kilobytes per run back to the client. With an output directory
+a campaign is resumable and crash-safe (:mod:`uvswarm.campaign_run`).
 """
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 import os
 import traceback
 from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -23,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from . import builtins
+from .campaign_exec import BACKENDS, execute, resolve_backend
 from .metrics import compute_metrics
 from .scenario import Scenario
 from .scenario_check import ScenarioError, check_scenario
@@ -30,14 +32,15 @@ from .scenario_io import load_scenario
 
 log = logging.getLogger(__name__)
 
-BACKENDS = ("auto", "dask", "processes", "serial")
+__all__ = ["BACKENDS", "Task", "campaign", "make_tasks", "perturb_starts", "resolve_scenario",
+           "run_task", "run_tasks", "straight_line_reference", "task_record"]
 
 
 @dataclass(frozen=True)
 class Task:
-    """One encounter. ``scenario`` is a built-in name or a TOML path."""
+    """One encounter. ``scenario`` is a built-in name, a TOML path or a Scenario."""
 
-    scenario: str
+    scenario: str | Scenario
     planner: str
     seed: int
     perturb_m: float = 0.0
@@ -45,6 +48,38 @@ class Task:
     threads: int = 1
     #: extra ``simulate()`` keyword overrides as (name, value) pairs
     options: tuple[tuple[str, Any], ...] = ()
+    #: labels copied into the output for grouping, e.g. (("family", "head_on"), ("index", 3))
+    tags: tuple[tuple[str, Any], ...] = ()
+
+
+def task_record(task: Task) -> dict[str, Any]:
+    """JSON-ready description of a task (a Scenario object is named, not inlined)."""
+    d = asdict(task) if not isinstance(task.scenario, Scenario) else \
+        {**asdict(replace(task, scenario="")), "scenario": task.scenario.name}
+    d["options"] = {str(k): v for k, v in task.options}
+    d["tags"] = {str(k): v for k, v in task.tags}
+    return d
+
+
+def straight_line_reference(sc: Scenario) -> dict[str, float]:
+    """Straight-line references of the cooperative drones: ``straight_path_m`` = sum of
+    max(0, |goal - start| - goal_radius) and ``straight_time_s`` = the longest of those at
+    v_max (no acceleration phase), the denominators of the path-length and makespan ratios."""
+    lengths = [max(0.0, math.dist(d.start_m, d.goal_m) - sc.goal_radius_m)
+               for d in sc.drones if d.cooperative]
+    if not lengths:
+        return {"straight_path_m": math.nan, "straight_time_s": math.nan}
+    return {"straight_path_m": float(sum(lengths)),
+            "straight_time_s": float(max(lengths) / sc.limits.v_max_mps)}
+
+
+def _ratios(m: dict[str, Any], ref: dict[str, float]) -> None:
+    """Adds the straight-line references and the ratios to a metrics dict (None = undefined)."""
+    m.update(ref)
+    path, mk = m.get("total_path_length_m"), m.get("makespan_s")
+    sp, st = ref["straight_path_m"], ref["straight_time_s"]
+    m["path_ratio"] = path / sp if path is not None and sp > 0 else None
+    m["makespan_ratio"] = mk / st if mk is not None and st > 0 else None
 
 
 def resolve_scenario(spec: str | Scenario) -> Scenario:
@@ -92,7 +127,8 @@ def _default_simulate() -> Callable[..., Any]:
 
 def run_task(task: Task, simulate_fn: Callable[..., Any] | None = None) -> dict[str, Any]:
     """Runs one task; never raises (errors are returned with their traceback)."""
-    out: dict[str, Any] = {"task": asdict(task), "metrics": None, "result": None, "error": None}
+    out: dict[str, Any] = {"task": task_record(task), "metrics": None, "result": None,
+                           "error": None}
     try:
         sim = simulate_fn or _default_simulate()
         sc = perturb_starts(resolve_scenario(task.scenario), task.perturb_m, task.seed)
@@ -100,6 +136,7 @@ def run_task(task: Task, simulate_fn: Callable[..., Any] | None = None) -> dict[
                   **dict(task.options))
         out["metrics"] = compute_metrics(res).to_dict()
         out["metrics"]["perturb_m"] = task.perturb_m
+        _ratios(out["metrics"], straight_line_reference(res.scenario))
         if task.keep_result:
             out["result"] = res
     except Exception as exc:  # noqa: BLE001 - reported to the caller with the traceback
@@ -114,7 +151,7 @@ class _Progress:
     def __init__(self, total: int, desc: str, enabled: bool) -> None:
         self.total, self.done, self.desc, self.bar = total, 0, desc, None
         self.enabled = enabled
-        if enabled:
+        if enabled and total > 0:
             try:
                 from tqdm import tqdm
 
@@ -135,74 +172,34 @@ class _Progress:
             self.bar.close()
 
 
-def _have_dask() -> bool:
-    try:
-        import dask.distributed  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-def _run_dask(tasks: Sequence[Task], sim, scheduler: str | None, n_workers: int,
-              prog: _Progress) -> list[dict[str, Any]]:
-    from dask.distributed import Client, LocalCluster
-    from dask.distributed import as_completed as dask_completed
-
-    cluster = None
-    if scheduler:
-        client = Client(scheduler)
-    else:
-        cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
-        client = Client(cluster)
-    try:
-        futures = client.map(run_task, list(tasks), simulate_fn=sim, pure=False)
-        for _ in dask_completed(futures):
-            prog.update()
-        return client.gather(futures)
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
-
-
-def _run_pool(tasks: Sequence[Task], sim, n_workers: int,
-              prog: _Progress) -> list[dict[str, Any]]:
-    outs: list[dict[str, Any] | None] = [None] * len(tasks)
-    with ProcessPoolExecutor(max_workers=n_workers) as pool:
-        futs = {pool.submit(run_task, t, sim): k for k, t in enumerate(tasks)}
-        for f in as_completed(futs):
-            outs[futs[f]] = f.result()
-            prog.update()
-    return outs  # type: ignore[return-value]
+def worker_count(n_workers: int | None, n_tasks: int) -> int:
+    """Workers to start: ``n_workers`` or min(tasks, CPUs), at least 1."""
+    if n_workers is not None and (isinstance(n_workers, bool) or n_workers < 1):
+        raise ValueError(f"n_workers must be >= 1 (got {n_workers})")
+    return n_workers or max(1, min(n_tasks, os.cpu_count() or 1))
 
 
 def run_tasks(tasks: Sequence[Task], backend: str = "auto", scheduler: str | None = None,
               n_workers: int | None = None, simulate_fn: Callable[..., Any] | None = None,
               progress: bool = True, desc: str = "uvswarm") -> list[dict[str, Any]]:
-    """Runs tasks; returns their outputs in task order (see :func:`run_task`)."""
-    if backend not in BACKENDS:
-        raise ValueError(f"backend must be one of {', '.join(BACKENDS)} (got {backend!r})")
-    if n_workers is not None and n_workers < 1:
-        raise ValueError(f"n_workers must be >= 1 (got {n_workers})")
-    if backend == "auto":
-        backend = "dask" if (scheduler or _have_dask()) else "processes"
-    if backend == "dask" and not _have_dask():
-        raise ValueError("backend 'dask' needs dask.distributed: pip install 'uvswarm[campaign]'")
-    n = n_workers or max(1, min(len(tasks), os.cpu_count() or 1))
+    """Runs tasks in memory; returns their outputs in task order (see :func:`run_task`).
+    For a resumable campaign written to disk use :func:`uvswarm.campaign_run.run_campaign`."""
+    chosen, why = resolve_backend(backend, scheduler)
+    n = worker_count(n_workers, len(tasks))
+    log.info("%s: backend %s (%s), %d worker(s)", desc, chosen, why, n)
+    outs: list[dict[str, Any] | None] = [None] * len(tasks)
     prog = _Progress(len(tasks), desc, progress)
+
+    def keep(k: int, out: dict[str, Any]) -> None:
+        outs[k] = out
+        prog.update()
+
     try:
-        if backend == "serial" or (backend == "processes" and n == 1):
-            outs = []
-            for t in tasks:
-                outs.append(run_task(t, simulate_fn))
-                prog.update()
-            return outs
-        if backend == "dask":
-            return _run_dask(tasks, simulate_fn, scheduler, n, prog)
-        return _run_pool(tasks, simulate_fn, n, prog)
+        execute(tasks, functools.partial(run_task, simulate_fn=simulate_fn), keep, chosen,
+                scheduler, n)
     finally:
         prog.close()
+    return outs  # type: ignore[return-value]
 
 
 def make_tasks(scenarios: Iterable[str], planners: Iterable[str], seeds: Iterable[int],
@@ -217,21 +214,29 @@ def make_tasks(scenarios: Iterable[str], planners: Iterable[str], seeds: Iterabl
 def campaign(scenarios: Sequence[str], planners: Sequence[str], seeds: Sequence[int],
              out_dir: str | Path | None = None, perturb_m: float = 0.0, backend: str = "auto",
              scheduler: str | None = None, n_workers: int | None = None,
-             simulate_fn: Callable[..., Any] | None = None,
-             progress: bool = True) -> dict[str, Any]:
-    """Runs the factorial campaign and aggregates it (``table.md`` + ``results.json`` in
-    out_dir when given). Failed runs are counted and listed, not dropped silently."""
+             simulate_fn: Callable[..., Any] | None = None, progress: bool = True,
+             fresh: bool = False, max_tasks: int | None = None,
+             announce: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Runs the factorial campaign and aggregates it. With ``out_dir`` every finished run is
+    appended to ``runs.jsonl`` at once and a rerun resumes (``fresh`` starts over); the
+    summary (``table.md`` + ``results.json``) is replaced atomically at the end. Failed runs
+    are counted and listed, not dropped silently."""
+    from .campaign_run import run_campaign
     from .report import aggregate, write_report
 
     for sc in scenarios:  # fail fast on a bad scenario, before any worker starts
         resolve_scenario(sc)
     tasks = make_tasks(scenarios, planners, seeds, perturb_m)
-    outs = run_tasks(tasks, backend, scheduler, n_workers, simulate_fn, progress, "campaign")
-    metrics = [o["metrics"] for o in outs if o["metrics"] is not None]
-    errors = [{"task": o["task"], "error": o["error"]} for o in outs if o["error"]]
-    meta = {"runs": len(tasks), "failed": len(errors), "perturb_m": perturb_m,
-            "backend": backend}
-    files = (write_report(out_dir, metrics, meta, extra={"errors": errors})
+    run = run_campaign(tasks, out_dir, backend, scheduler, n_workers, simulate_fn, progress,
+                       fresh, max_tasks, announce)
+    recs = run["records"]
+    metrics = [r["metrics"] for r in recs if r["metrics"] is not None]
+    errors = [{"task": r["task"], "error": r["error"]} for r in recs if r["error"]]
+    meta = {"runs": len(tasks), "finished": len(recs), "pending": run["pending"],
+            "failed": len(errors), "perturb_m": perturb_m, "backend": run["backend"],
+            "workers": run["workers"], "resumed": run["resumed"]}
+    files = (write_report(out_dir, metrics, meta, extra={"errors": errors},
+                          title="uvswarm campaign")
              if out_dir is not None else {})
     return {"rows": aggregate(metrics), "metrics": metrics, "errors": errors, "files": files,
             "meta": meta}

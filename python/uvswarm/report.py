@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from .campaign_store import atomic_write_text
 from .metrics import RunMetrics, jsonable
 
 PLANNER_ORDER = ("vfh_plus", "vfh_star", "uavf")
@@ -111,6 +112,8 @@ def improvements(rows: Sequence[dict[str, Any]]) -> dict[str, dict[str, float]]:
     out = {}
     for sc in sorted({r["scenario"] for r in rows}):
         u, s = _row(rows, sc, "uavf"), _row(rows, sc, "vfh_star")
+        if u is None or s is None:
+            continue  # nothing to compare (one of the two did not run)
         entry = {"length_pct": pct(_mean(u, "total_path_length_m"),
                                    _mean(s, "total_path_length_m")),
                  "time_pct": pct(_mean(u, "makespan_s"), _mean(s, "makespan_s"))}
@@ -174,17 +177,26 @@ def _label(planner: str) -> str:
     return PLANNER_LABELS.get(planner, planner)
 
 
+def is_seed_scenario(sc: str) -> bool:
+    """True for the seed paper's own scenarios (the only ones with *seed* reference numbers)."""
+    return sc in SEED_IMPROVEMENT
+
+
 def _seed_table(sc: str, mine: Sequence[dict[str, Any]]) -> list[str]:
-    out = [("| Planner | Path length [m] | *seed* | Travel time [s] | *seed* | Success | "
+    seed = is_seed_scenario(sc)
+    s_col = " *seed* |" if seed else ""
+    out = [(f"| Planner | Path length [m] |{s_col} Travel time [s] |{s_col} Success | "
             "Collisions | Near misses | Min gap [m] | Obstacle hits | Min obstacle gap [m] |"),
-           "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "|---|---|---|" + "---|---|" * seed + "---|---|---|---|---|---|"]
     for r in mine:
         ref = SEED_RESULTS.get((sc, r["planner"]))
+        ref_len = f" {_f(ref[0], 0) if ref else '—'} |" if seed else ""
+        ref_time = f" {_f(ref[1], 2) if ref else '—'} |" if seed else ""
         out.append(
             f"| {_label(r['planner'])} "
-            f"| {_fmt(r['total_path_length_m'])} | {_f(ref[0], 0) if ref else '—'} "
-            f"| {_fmt(r['makespan_s'], 2)} | {_f(ref[1], 2) if ref else '—'} "
-            f"| {r['n_success']}/{r['n_runs']} | {r['collisions']} | {r['near_misses']} "
+            f"| {_fmt(r['total_path_length_m'])} |{ref_len}"
+            f" {_fmt(r['makespan_s'], 2)} |{ref_time}"
+            f" {r['n_success']}/{r['n_runs']} | {r['collisions']} | {r['near_misses']} "
             f"| {_f(r['min_gap_m']['min'])} | {r['obstacle_collisions']} "
             f"| {_f(r['min_obstacle_clearance_m']['min'])} |")
     return out
@@ -229,55 +241,77 @@ def _ukf_table(rows: Sequence[dict[str, Any]], planner: str = "uavf") -> list[st
     scs = sorted({r["scenario"] for r in rows if r["planner"] == planner})
     if not scs:
         return []
-    head = "| Predicted metric | " + " | ".join(f"{sc} ours | *{sc} seed*" for sc in scs) + " |"
+    head = "| Predicted metric | " + " | ".join(
+        f"{sc} ours | *{sc} seed*" if sc in SEED_UKF else f"{sc} ours" for sc in scs) + " |"
     out = [f"## UKF average prediction errors ({_label(planner)} runs)", "", head,
-           "|---|" + "---|---|" * len(scs)]
+           "|---|" + "".join("---|---|" if sc in SEED_UKF else "---|" for sc in scs)]
     for k, (name, f, nd) in enumerate((("Relative distance [m]", "pred_err_dist_m", 2),
                                        ("Relative velocity [m/s]", "pred_err_vel_mps", 2),
                                        ("Relative acceleration [m/s²]", "pred_err_acc_mps2", 3))):
         cells = []
         for sc in scs:
             ref = SEED_UKF.get(sc)
-            cells += [_fmt(_row(rows, sc, planner)[f], nd),
-                      f"*{ref[k]:.{nd}f}*" if ref else "—"]
+            cells += [_fmt(_row(rows, sc, planner)[f], nd)]
+            cells += [f"*{ref[k]:.{nd}f}*"] if ref else []
         out.append(f"| {name} | " + " | ".join(cells) + " |")
     return [*out, ""]
 
 
-def render_markdown(rows: Sequence[dict[str, Any]], meta: Mapping[str, Any] | None = None) -> str:
-    """table.md: per scenario the seed comparison, the UAVF-vs-VFH* percentages, extended
-    metrics with UKF errors; then the claim checks."""
-    out = ["# uvswarm reproduction of the seed's simulation results", ""]
+REPRODUCTION_TITLE = "uvswarm reproduction of the seed's simulation results"
+_GENERIC_CLAIMS = ("every planner is collision-free",
+                   "every run succeeds (all drones arrive, no collision)")
+
+
+def render_markdown(rows: Sequence[dict[str, Any]], meta: Mapping[str, Any] | None = None,
+                    title: str | None = None) -> str:
+    """table.md: per scenario the results (with the seed's numbers beside ours only for the
+    seed's own scenarios), the UAVF-vs-VFH* percentages when both ran, extended metrics with
+    UKF errors; then the seed's claims (seed scenarios) and the safety checks (others)."""
+    scs = sorted({r["scenario"] for r in rows})
+    any_seed = any(is_seed_scenario(sc) for sc in scs)
+    out = [f"# {title or REPRODUCTION_TITLE}", ""]
     if meta:
         out += [", ".join(f"{k}: {v}" for k, v in dict(meta).items()), ""]
-    out += [("Columns marked *seed* are the paper's printed numbers, typed in for reference; "
-             "all other numbers are computed from our runs (mean ± sample std over seeds). Path "
-             "length = sum over drones; travel time = makespan (last arrival)."), ""]
+    note = ("Columns marked *seed* are the paper's printed numbers, typed in for reference; "
+            "all other numbers" if any_seed else "All numbers")
+    out += [(f"{note} are computed from our runs (mean ± sample std over seeds). Path "
+             "length = sum over drones; travel time = makespan (last arrival); near miss = an "
+             "encounter whose minimum gap lies in [0, safety_margin_m)."), ""]
     imp = improvements(rows)
-    for sc in sorted({r["scenario"] for r in rows}):
+    for sc in scs:
         mine = [r for r in rows if r["scenario"] == sc]
         out += [f"## {sc}", "", *_seed_table(sc, mine)]
         if sc in imp:
             out += ["", _improvement_line(sc, imp[sc])]
         out += ["", *_extended_table(sc, mine), ""]
     out += _ukf_table(rows)
-    out += ["## Seed claims checked against our runs", ""]
-    for c in check_claims(rows):
-        mark = "holds" if c["holds"] else "**does not hold**"
-        out.append(f"- {c['scenario']}: {c['claim']} — {mark} ({c['detail']})")
-    return "\n".join(out) + "\n"
+    claims = check_claims(rows)
+    for head, keep in (("Seed claims checked against our runs", is_seed_scenario),
+                       ("Safety checks", lambda sc: not is_seed_scenario(sc))):
+        mine = [c for c in claims if keep(c["scenario"])
+                and (is_seed_scenario(c["scenario"]) or c["claim"] in _GENERIC_CLAIMS)]
+        if not mine:
+            continue
+        out += [f"## {head}", ""]
+        for c in mine:
+            mark = "holds" if c["holds"] else "**does not hold**"
+            out.append(f"- {c['scenario']}: {c['claim']} — {mark} ({c['detail']})")
+        out.append("")
+    return "\n".join(out).rstrip("\n") + "\n"
 
 
 def write_report(out_dir: str | Path, metrics: Sequence[RunMetrics | Mapping[str, Any]],
                  meta: Mapping[str, Any] | None = None,
-                 extra: Mapping[str, Any] | None = None) -> dict[str, Path]:
+                 extra: Mapping[str, Any] | None = None,
+                 title: str | None = None) -> dict[str, Path]:
     """Writes ``table.md`` and ``results.json`` (rows, improvements, claims, every run's
-    metrics, the seed's reference numbers, and ``extra`` entries) into out_dir."""
+    metrics, the seed's reference numbers, and ``extra`` entries) into out_dir, each through a
+    temp file + rename (a reader never sees a half-written file)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     rows = aggregate(metrics)
     table = out / "table.md"
-    table.write_text(render_markdown(rows, meta), encoding="utf-8")
+    atomic_write_text(table, render_markdown(rows, meta, title))
     doc = {"meta": dict(meta or {}), "rows": rows, "improvements": improvements(rows),
            "claims": check_claims(rows), "runs": [_as_dict(m) for m in metrics],
            "seed_reference": {
@@ -289,5 +323,5 @@ def write_report(out_dir: str | Path, metrics: Sequence[RunMetrics | Mapping[str
                               for k, v in SEED_UKF.items()}}}
     doc.update(dict(extra or {}))
     js = out / "results.json"
-    js.write_text(json.dumps(jsonable(doc), indent=1, allow_nan=False), encoding="utf-8")
+    atomic_write_text(js, json.dumps(jsonable(doc), indent=1, allow_nan=False))
     return {"table": table, "json": js}
