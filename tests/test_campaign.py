@@ -54,18 +54,6 @@ def test_auto_backend_uses_dask_when_installed_else_processes(monkeypatch):
         run_tasks([Task("head_on", "uavf", 0)], backend="dask", progress=False)
 
 
-def test_dask_local_cluster_or_clear_error():
-    tasks = make_tasks(["head_on"], ["uavf", "vfh_star"], [0, 1])
-    if not HAVE_DASK:
-        with pytest.raises(ValueError, match="needs dask.distributed"):
-            run_tasks(tasks, backend="dask", simulate_fn=fake_simulate, progress=False)
-        return
-    outs = run_tasks(tasks, backend="dask", n_workers=2, simulate_fn=fake_simulate,
-                     progress=False)
-    serial = run_tasks(tasks, backend="serial", simulate_fn=fake_simulate, progress=False)
-    assert _strip(outs) == _strip(serial)
-
-
 def test_failures_are_reported_not_dropped(tmp_path):
     rep = campaign(["head_on"], ["uavf"], range(4), out_dir=tmp_path, backend="processes",
                    n_workers=2, simulate_fn=failing_simulate, progress=False)

@@ -157,31 +157,44 @@ def _run_pool(tasks: Sequence[Any], fn: Callable[[Any], Any], n_workers: int,
     pool.shutdown(wait=True)
 
 
+@contextlib.contextmanager
+def _quiet_dask_logs() -> Iterator[None]:
+    """Dask's loggers default to INFO and would print through the CLI's root handler."""
+    lg = logging.getLogger("distributed")
+    level = lg.level
+    lg.setLevel(logging.WARNING)
+    try:
+        yield
+    finally:
+        lg.setLevel(level)
+
+
 def _run_dask(tasks: Sequence[Any], fn: Callable[[Any], Any], scheduler: str | None,
               n_workers: int, on_result: OnResult) -> None:
     from dask.distributed import Client, LocalCluster
     from dask.distributed import as_completed as dask_completed
 
-    cluster = None
-    if scheduler:
-        client = Client(scheduler)
-    else:
-        cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
-                               dashboard_address=":0")  # any free port: never collide
-        client = Client(cluster)
-    futures: list[Any] = []
-    try:
-        futures = client.map(fn, list(tasks), pure=False)
-        index = {f.key: k for k, f in enumerate(futures)}
-        for fut, out in dask_completed(futures, with_results=True):
-            on_result(index[fut.key], out)
-    finally:
-        with contextlib.suppress(Exception):
-            if futures:
-                client.cancel(futures)
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    with _quiet_dask_logs():
+        cluster = None
+        if scheduler:
+            client = Client(scheduler)
+        else:
+            cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=":0")  # any free port: never collide
+            client = Client(cluster)
+        futures: list[Any] = []
+        try:
+            futures = client.map(fn, list(tasks), pure=False)
+            index = {f.key: k for k, f in enumerate(futures)}
+            for fut, out in dask_completed(futures, with_results=True):
+                on_result(index[fut.key], out)
+        finally:
+            with contextlib.suppress(Exception):
+                if futures:
+                    client.cancel(futures)
+            client.close()
+            if cluster is not None:
+                cluster.close()
 
 
 def execute(tasks: Sequence[Any], fn: Callable[[Any], Any], on_result: OnResult,

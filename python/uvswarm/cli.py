@@ -125,22 +125,76 @@ def _cmd_plot(a: argparse.Namespace) -> int:
     return 0
 
 
+def _announce(line: str) -> None:
+    print(f"uvswarm campaign: {line}", file=sys.stderr, flush=True)
+
+
 def _cmd_campaign(a: argparse.Namespace) -> int:
+    from .campaign_run import CampaignError
+    from .encounters import EncounterError
+
+    for p in a.planners or ():
+        _planner(p)
+    try:
+        return _cmd_safety(a) if a.spec else _cmd_factorial(a)
+    except (CampaignError, EncounterError) as exc:
+        raise UserError(str(exc)) from None
+    except KeyboardInterrupt as exc:
+        code = 128 + getattr(exc, "signum", 2)
+        print(f"uvswarm campaign: interrupted; every finished run is kept in "
+              f"{Path(a.out) / 'runs.jsonl'}: rerun the same command to resume",
+              file=sys.stderr)
+        return code
+
+
+def _cmd_factorial(a: argparse.Namespace) -> int:
     from .campaign import campaign
     from .report import render_markdown
 
-    for p in a.planners:
-        _planner(p)
-    if a.perturb_m < 0:
-        raise UserError(f"--perturb-m must be >= 0 (got {a.perturb_m:g})")
-    rep = campaign(a.scenarios, a.planners, range(a.seed0, a.seed0 + a.seeds), out_dir=a.out,
-                   perturb_m=a.perturb_m, backend=a.backend, scheduler=a.scheduler,
-                   n_workers=a.workers, progress=not a.no_progress)
-    print(render_markdown(rep["rows"], rep["meta"]))
+    perturb = 0.0 if a.perturb_m is None else a.perturb_m
+    if perturb < 0:
+        raise UserError(f"--perturb-m must be >= 0 (got {perturb:g})")
+    seed0, seeds = (a.seed0 or 0), (a.seeds or 20)
+    rep = campaign(a.scenarios or ["scenario1", "scenario2"], a.planners or known_planners(),
+                   range(seed0, seed0 + seeds), out_dir=a.out, perturb_m=perturb,
+                   backend=a.backend, scheduler=a.scheduler, n_workers=a.workers,
+                   progress=not a.no_progress, fresh=a.fresh, max_tasks=a.max_tasks,
+                   announce=_announce)
+    print(render_markdown(rep["rows"], rep["meta"], title="uvswarm campaign"))
     for e in rep["errors"]:
         print(f"failed: {e['task']}: {e['error']}", file=sys.stderr)
-    print(f"wrote {a.out}/table.md and {a.out}/results.json")
+    _pending(rep["meta"]["pending"])
+    print(f"wrote {a.out}/table.md, {a.out}/results.json and {a.out}/runs.jsonl")
     return 1 if rep["errors"] else 0
+
+
+def _pending(n: int) -> None:
+    if n:
+        print(f"uvswarm campaign: {n} task(s) still pending (--max-tasks): rerun the same "
+              "command to continue", file=sys.stderr)
+
+
+def _cmd_safety(a: argparse.Namespace) -> int:
+    from .campaign_safety import run_safety
+    from .campaign_spec import load_spec
+
+    given = [f for f, v in (("--scenarios", a.scenarios), ("--seeds", a.seeds),
+                            ("--seed0", a.seed0), ("--perturb-m", a.perturb_m)) if v is not None]
+    if given:
+        raise UserError(f"{', '.join(given)} cannot be combined with --spec (the spec file "
+                        "defines the encounters)")
+    spec = load_spec(a.spec)
+    rep = run_safety(spec, a.out, planners=a.planners, backend=a.backend,
+                     scheduler=a.scheduler, n_workers=a.workers, progress=not a.no_progress,
+                     fresh=a.fresh, max_tasks=a.max_tasks, announce=_announce)
+    print(Path(rep["files"]["table"]).read_text(encoding="utf-8"))
+    errors = sum(r["errors"] for r in rep["rows"])
+    if errors:
+        print(f"uvswarm campaign: {errors} run(s) failed with an error (see safety.json)",
+              file=sys.stderr)
+    _pending(rep["meta"]["pending"])
+    print(f"wrote {a.out}/safety.md, {a.out}/safety.json and {a.out}/runs.jsonl")
+    return 1 if errors else 0
 
 
 def _positive_int(text: str) -> int:
@@ -181,18 +235,45 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("--out", default=None, help="output directory (default: next to it)")
     pl.add_argument("--gif", action="store_true")
     pl.set_defaults(func=_cmd_plot)
-    c = sub.add_parser("campaign", help="Monte Carlo over scenarios x planners x seeds")
-    c.add_argument("--scenarios", nargs="+", default=["scenario1", "scenario2"])
-    c.add_argument("--planners", nargs="+", default=["uavf", "vfh_plus", "vfh_star"])
-    c.add_argument("--seeds", type=_positive_int, default=20, help="number of seeds")
-    c.add_argument("--seed0", type=int, default=0, help="first seed")
-    c.add_argument("--perturb-m", type=float, default=0.0,
-                   help="random start perturbation radius [m] (default 0)")
-    c.add_argument("--out", default="campaign")
-    c.add_argument("--backend", default="auto", choices=("auto", "dask", "processes", "serial"))
-    c.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler")
-    c.add_argument("--workers", type=_positive_int, default=None)
-    c.add_argument("--no-progress", action="store_true")
+    c = sub.add_parser(
+        "campaign", help="Monte Carlo over scenarios x planners x seeds, or a safety campaign",
+        description="Monte Carlo campaign, resumable: every finished run is appended to "
+        "OUT/runs.jsonl at once, and rerunning the same command after an interruption (Ctrl-C, "
+        "kill, crash) runs only what is missing. Either the factorial --scenarios x --planners "
+        "x --seeds (writes OUT/table.md, OUT/results.json) or a safety campaign of random "
+        "encounters from --spec (writes OUT/safety.md, OUT/safety.json).")
+    c.add_argument("--spec", default=None, metavar="SPEC",
+                   help="safety-campaign spec: a TOML file or a built-in name (safety, "
+                   "safety_medium, safety_small); replaces --scenarios/--seeds/--seed0/"
+                   "--perturb-m (default: none, run the factorial campaign)")
+    c.add_argument("--scenarios", nargs="+", default=None, metavar="SCENARIO",
+                   help="built-in names or .toml files (default: scenario1 scenario2)")
+    c.add_argument("--planners", nargs="+", default=None, metavar="PLANNER",
+                   help="planners to run (default: every planner of the core, see "
+                   "'uvswarm list'; with --spec: the spec's list)")
+    c.add_argument("--seeds", type=_positive_int, default=None,
+                   help="number of seeds per scenario and planner (default: 20)")
+    c.add_argument("--seed0", type=int, default=None, help="first seed (default: 0)")
+    c.add_argument("--perturb-m", type=float, default=None,
+                   help="radius of a random start perturbation [m] (default: 0)")
+    c.add_argument("--out", default="campaign",
+                   help="output directory; holds runs.jsonl for resuming (default: campaign)")
+    c.add_argument("--fresh", action="store_true",
+                   help="discard the results already in OUT/runs.jsonl (default: resume)")
+    c.add_argument("--max-tasks", type=_positive_int, default=None, metavar="N",
+                   help="run at most N of the pending tasks, then summarise (a campaign in "
+                   "parts; default: all)")
+    c.add_argument("--backend", default="auto", choices=("auto", "dask", "processes", "serial"),
+                   help="where runs execute; auto = dask when dask.distributed is installed "
+                   "(the 'campaign' extra), else processes; the choice is printed "
+                   "(default: auto)")
+    c.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="address of an existing Dask scheduler (default: start a "
+                   "LocalCluster)")
+    c.add_argument("--workers", type=_positive_int, default=None,
+                   help="worker processes (default: min(tasks, CPUs))")
+    c.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (default: shown when tqdm is installed)")
     c.set_defaults(func=_cmd_campaign)
     return ap
 
