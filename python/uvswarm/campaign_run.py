@@ -23,7 +23,7 @@ from typing import Any
 
 from .campaign import Task, _Progress, resolve_scenario, run_task, task_record, worker_count
 from .campaign_exec import execute, resolve_backend, sigterm_as_interrupt
-from .campaign_store import RunStore
+from .campaign_store import RUNS_FILE, RunStore, read_finished
 from .metrics import jsonable
 from .scenario import Scenario
 
@@ -113,6 +113,16 @@ def _check_stored(store: RunStore, ids: list[str], digests: list[str]) -> int:
     return n
 
 
+def _read_only(ids: list[str], out_dir: str | Path | None, chosen: str,
+               why: str) -> dict[str, Any]:
+    path = None if out_dir is None else Path(out_dir) / RUNS_FILE
+    done = read_finished(path) if path is not None else {}
+    records = [done[i] for i in ids if i in done]
+    return {"records": records, "backend": chosen, "backend_reason": why, "workers": 0,
+            "resumed": len(records), "ran": 0, "pending": len(ids) - len(records),
+            "path": None if path is None else str(path)}
+
+
 def run_campaign(tasks: Sequence[Task], out_dir: str | Path | None = None,
                  backend: str = "auto", scheduler: str | None = None,
                  n_workers: int | None = None, simulate_fn: Callable[..., Any] | None = None,
@@ -123,7 +133,8 @@ def run_campaign(tasks: Sequence[Task], out_dir: str | Path | None = None,
 
     Args:
         fresh: discard stored results first.
-        max_tasks: run at most this many of the pending tasks (a campaign in parts).
+        max_tasks: run at most this many of the pending tasks (a campaign in parts); 0 runs
+            nothing and only reads what is stored (safe while another process is appending).
         announce: called once with a line naming the backend that runs and the resume state.
 
     Returns:
@@ -131,16 +142,18 @@ def run_campaign(tasks: Sequence[Task], out_dir: str | Path | None = None,
         "backend_reason", "workers", "resumed": records found on disk, "ran": tasks run now,
         "pending": tasks still without a record, "path": the runs file or None}.
     """
-    if max_tasks is not None and (isinstance(max_tasks, bool) or max_tasks < 1):
-        raise ValueError(f"max_tasks must be >= 1 (got {max_tasks})")
+    if max_tasks is not None and (isinstance(max_tasks, bool) or max_tasks < 0):
+        raise ValueError(f"max_tasks must be >= 0 (got {max_tasks})")
     ids, digests = _identities(tasks)
     chosen, why = resolve_backend(backend, scheduler)
+    if max_tasks == 0:
+        return _read_only(ids, out_dir, chosen, why)
     store = RunStore(out_dir, fresh=fresh) if out_dir is not None else None
     try:
         resumed = _check_stored(store, ids, digests) if store is not None else 0
         done = store.finished if store is not None else {}
         todo = [k for k, i in enumerate(ids) if i not in done][:max_tasks]
-        n = worker_count(n_workers, len(todo))
+        n = 1 if chosen == "serial" else worker_count(n_workers, len(todo))
         line = (f"backend {chosen} ({why}), {n} worker(s); {resumed} of {len(ids)} task(s) "
                 f"already done, running {len(todo)}")
         log.info("%s: %s", desc, line)

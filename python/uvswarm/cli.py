@@ -158,8 +158,8 @@ def _cmd_factorial(a: argparse.Namespace) -> int:
     rep = campaign(a.scenarios or ["scenario1", "scenario2"], a.planners or known_planners(),
                    range(seed0, seed0 + seeds), out_dir=a.out, perturb_m=perturb,
                    backend=a.backend, scheduler=a.scheduler, n_workers=a.workers,
-                   progress=not a.no_progress, fresh=a.fresh, max_tasks=a.max_tasks,
-                   announce=_announce)
+                   progress=not a.no_progress, fresh=a.fresh,
+                   max_tasks=_max_tasks(a), announce=_announce)
     print(render_markdown(rep["rows"], rep["meta"], title="uvswarm campaign"))
     for e in rep["errors"]:
         print(f"failed: {e['task']}: {e['error']}", file=sys.stderr)
@@ -168,10 +168,16 @@ def _cmd_factorial(a: argparse.Namespace) -> int:
     return 1 if rep["errors"] else 0
 
 
+def _max_tasks(a: argparse.Namespace) -> int | None:
+    if a.summary_only and (a.fresh or a.max_tasks):
+        raise UserError("--summary-only cannot be combined with --fresh or --max-tasks")
+    return 0 if a.summary_only else a.max_tasks
+
+
 def _pending(n: int) -> None:
     if n:
-        print(f"uvswarm campaign: {n} task(s) still pending (--max-tasks): rerun the same "
-              "command to continue", file=sys.stderr)
+        print(f"uvswarm campaign: {n} task(s) still pending: rerun the same command "
+              "(without --summary-only) to continue", file=sys.stderr)
 
 
 def _cmd_safety(a: argparse.Namespace) -> int:
@@ -186,7 +192,7 @@ def _cmd_safety(a: argparse.Namespace) -> int:
     spec = load_spec(a.spec)
     rep = run_safety(spec, a.out, planners=a.planners, backend=a.backend,
                      scheduler=a.scheduler, n_workers=a.workers, progress=not a.no_progress,
-                     fresh=a.fresh, max_tasks=a.max_tasks, announce=_announce)
+                     fresh=a.fresh, max_tasks=_max_tasks(a), announce=_announce)
     print(Path(rep["files"]["table"]).read_text(encoding="utf-8"))
     errors = sum(r["errors"] for r in rep["rows"])
     if errors:
@@ -263,6 +269,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--max-tasks", type=_positive_int, default=None, metavar="N",
                    help="run at most N of the pending tasks, then summarise (a campaign in "
                    "parts; default: all)")
+    c.add_argument("--summary-only", action="store_true",
+                   help="run nothing: rewrite the summary from OUT/runs.jsonl (read-only, safe "
+                   "while the campaign is still running elsewhere)")
     c.add_argument("--backend", default="auto", choices=("auto", "dask", "processes", "serial"),
                    help="where runs execute; auto = dask when dask.distributed is installed "
                    "(the 'campaign' extra), else processes; the choice is printed "

@@ -44,7 +44,7 @@ __all__ = ["FAMILIES", "FAMILY_PARAMS", "COMMON_PARAMS", "EncounterError", "Para
            "generate", "resolve_params"]
 
 Pt = tuple[float, float]
-_TRIES = 400
+_TRIES = 100
 
 
 class EncounterError(ValueError):
@@ -180,7 +180,9 @@ def _unit(a: float) -> np.ndarray:
 
 
 def _far_enough(pts: list[np.ndarray], p: np.ndarray, d: float) -> bool:
-    return all(float(np.linalg.norm(p - q)) > d for q in pts)
+    if not pts:
+        return True
+    return bool(np.min(np.sum((np.asarray(pts) - p) ** 2, axis=1)) > d * d)
 
 
 def _min_pairwise(pts: list[Pt]) -> float:
@@ -275,11 +277,14 @@ def _four_way(rng, p) -> _Draft | None:
     return _draft(starts, goals, v, f"four-way junction, {k} drone(s) per arm, {d:.0f} m out")
 
 
-def _poisson(rng, n: int, half: float, sep: float, avoid=()) -> list[np.ndarray] | None:
+def _poisson(rng, n: int, half: float, sep: float) -> list[np.ndarray] | None:
+    """n points uniform in a square, pairwise farther than sep (dart throwing, bounded)."""
+    if n * (sep * 0.5) ** 2 * math.pi > 0.9 * (2 * half + sep) ** 2:
+        return None  # denser than any packing of disks of diameter sep
     pts: list[np.ndarray] = []
     for _ in range(n * 60):
         q = rng.uniform(-half, half, 2)
-        if _far_enough(pts, q, sep) and all(np.linalg.norm(q - c) > rr for c, rr in avoid):
+        if _far_enough(pts, q, sep):
             pts.append(q)
             if len(pts) == n:
                 return pts
