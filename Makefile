@@ -6,7 +6,7 @@ PY     := $(VENV)/bin/python
 BUILD  ?= build/ctest
 JOBS   ?= $(shell nproc)
 
-.PHONY: all deps venv install install-dev reproduce test ctest pytest bench clean
+.PHONY: all deps venv install install-dev reproduce safety test ctest pytest bench clean
 
 all: install
 
@@ -21,15 +21,19 @@ venv: $(VENV)/bin/python
 
 # The way users install it: isolated build of the wheel (scikit-build-core + pybind11).
 install: deps venv
-	$(PY) -m pip install -q ".[test,plot,progress]"
+	$(PY) -m pip install -q ".[test,plot,progress,campaign]"
 
 # Fast edit-compile loop for developers.
 install-dev: deps venv
-	$(PY) -m pip install -q scikit-build-core pybind11 ninja ".[test,plot,progress]"
+	$(PY) -m pip install -q scikit-build-core pybind11 ninja ".[test,plot,progress,campaign]"
 	$(PY) -m pip install -q --no-build-isolation -e .
 
 reproduce: install
 	$(VENV)/bin/uvswarm reproduce --out results
+
+# The safety campaign of issue 9 (resumable: rerun after an interruption; see README).
+safety: install
+	$(VENV)/bin/uvswarm campaign --spec safety --out results/safety --backend dask
 
 ctest: deps venv
 	$(PY) -m pip install -q pybind11
