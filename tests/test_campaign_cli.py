@@ -56,6 +56,16 @@ def test_auto_backend_says_which_ran(tmp_path, capsys, monkeypatch):
            "'uvswarm[campaign]'))" in err
 
 
+def test_missing_dask_is_a_user_error_naming_the_extra(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(ex, "have_dask", lambda: False)
+    assert main(["campaign", "--backend", "dask", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "needs dask.distributed: pip install 'uvswarm[campaign]'" in err
+    assert "internal error" not in err
+    assert main(["campaign", "--backend", "serial", "--scheduler", "tcp://x:1",
+                 "--out", str(tmp_path)]) == 2
+
+
 def test_rerun_resumes_and_summary_only_reads(tmp_path, capsys):
     args = ["campaign", "--scenarios", "head_on", "--planners", "uavf", "--seeds", "3",
             "--backend", "serial", "--no-progress", "--out", str(tmp_path)]

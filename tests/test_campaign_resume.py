@@ -24,11 +24,11 @@ PYTHON_DIR = str(Path(__file__).resolve().parents[1] / "python")
 CLI_TASKS = 16  # circle_swap_4 x uavf x 16 seeds: ~0.1-0.4 s each, enough to kill part-way
 
 
-def _cli(out: Path) -> subprocess.Popen:
+def _cli(out: Path, backend: str = "processes") -> subprocess.Popen:
     env = {**os.environ, "PYTHONPATH": PYTHON_DIR + os.pathsep + os.environ.get("PYTHONPATH",
                                                                                 "")}
     cmd = [sys.executable, "-m", "uvswarm", "campaign", "--scenarios", "circle_swap_4",
-           "--planners", "uavf", "--seeds", str(CLI_TASKS), "--backend", "processes",
+           "--planners", "uavf", "--seeds", str(CLI_TASKS), "--backend", backend,
            "--workers", "2", "--no-progress", "--out", str(out)]
     return subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
@@ -59,6 +59,15 @@ def _children(pid: int) -> list[int]:
             if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
                 kids.append(int(d.name))
     return kids
+
+
+def _descendants(pid: int) -> list[int]:
+    out, todo = [], [pid]
+    while todo:
+        kids = _children(todo.pop())
+        out += kids
+        todo += kids
+    return out
 
 
 def _alive(pid: int) -> bool:
@@ -199,3 +208,19 @@ def test_dask_local_cluster_resumes_a_serial_start(tmp_path):
         m.pop("wall_time_s")
         assert m["makespan_s"] == o[1]["makespan_s"] and m["seed"] == o[1]["seed"]
     assert len(_lines(tmp_path)) == 6
+
+
+def test_sigkill_of_a_dask_campaign_leaves_no_process(tmp_path):
+    if not HAVE_DASK:
+        proc = _cli(tmp_path, "dask")
+        _, err = proc.communicate(timeout=120)
+        assert proc.returncode == 2 and "needs dask.distributed" in err
+        return
+    proc = _cli(tmp_path, "dask")
+    _wait_rows(proc, tmp_path, 2)
+    procs = _descendants(proc.pid)
+    assert len(procs) >= 2, "the LocalCluster had no worker processes"
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=30)
+    assert _wait_gone(procs, 30.0) == [], "Dask worker processes outlived a SIGKILLed client"
+    assert all(json.loads(x)["metrics"] for x in _lines(tmp_path))

@@ -130,11 +130,16 @@ def _announce(line: str) -> None:
 
 
 def _cmd_campaign(a: argparse.Namespace) -> int:
+    from .campaign_exec import resolve_backend
     from .campaign_run import CampaignError
     from .encounters import EncounterError
 
     for p in a.planners or ():
         _planner(p)
+    try:  # a missing optional package is the user's to install, not an internal error
+        resolve_backend(a.backend, a.scheduler)
+    except ValueError as exc:
+        raise UserError(str(exc)) from None
     try:
         return _cmd_safety(a) if a.spec else _cmd_factorial(a)
     except (CampaignError, EncounterError) as exc:
