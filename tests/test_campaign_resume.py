@@ -149,6 +149,9 @@ def test_atomic_write_replaces_whole_file_and_leaves_no_temp(tmp_path):
     atomic_write_text(target, "new " * 1000)
     assert target.read_text() == "new " * 1000
     assert [p.name for p in tmp_path.iterdir()] == ["summary.md"]
+    plain = tmp_path / "plain.md"
+    plain.write_text("x")
+    assert target.stat().st_mode & 0o777 == plain.stat().st_mode & 0o777  # not mkstemp's 0600
 
 
 def test_parts_resume_and_match_an_uninterrupted_run(tmp_path):

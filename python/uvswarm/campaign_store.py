@@ -25,12 +25,21 @@ log = logging.getLogger(__name__)
 RUNS_FILE = "runs.jsonl"
 
 
+def _file_mode() -> int:
+    """0o666 minus the process umask: what ``open()`` would create (mkstemp uses 0o600)."""
+    um = os.umask(0)
+    os.umask(um)
+    return 0o666 & ~um
+
+
 def atomic_write_text(path: str | Path, text: str) -> Path:
     """Writes ``text`` to ``path`` through a temp file + fsync + rename (atomic on POSIX)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        if hasattr(os, "fchmod"):
+            os.fchmod(fd, _file_mode())
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
             f.flush()
