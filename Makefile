@@ -20,13 +20,18 @@ $(VENV)/bin/python:
 venv: $(VENV)/bin/python
 
 # The way users install it: isolated build of the wheel (scikit-build-core + pybind11).
+# pyrvo (RVO2 oracle of the ORCA tests) without its unused heavy dependency: --no-deps.
+PYRVO := "pyrvo>=0.4.3,<0.5"
+
 install: deps venv
 	$(PY) -m pip install -q ".[test,plot,progress]"
+	$(PY) -m pip install -q --no-deps $(PYRVO)
 
 # Fast edit-compile loop for developers.
 install-dev: deps venv
 	$(PY) -m pip install -q scikit-build-core pybind11 ninja ".[test,plot,progress]"
 	$(PY) -m pip install -q --no-build-isolation -e .
+	$(PY) -m pip install -q --no-deps $(PYRVO)
 
 reproduce: install
 	$(VENV)/bin/uvswarm reproduce --out results

@@ -11,6 +11,7 @@ void bind_fence(py::module_& m);
 void bind_ukf(py::module_& m);
 void bind_sweep(py::module_& m);
 void bind_planner(py::module_& m);
+void bind_orca(py::module_& m);
 void bind_sim(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -24,5 +25,6 @@ PYBIND11_MODULE(_core, m) {
   bind_ukf(m);
   bind_sweep(m);
   bind_planner(m);
+  bind_orca(m);
   bind_sim(m);
 }

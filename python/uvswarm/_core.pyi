@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Atmosphere', 'BoundingCircle', 'CaUkf2D', 'CaUkf3D', 'ChannelModel', 'ChannelParams', 'ChannelSet', 'CircleObstacle', 'ClosestApproach', 'DroneState', 'EVENT_KINDS', 'GlobalPathParams', 'KinematicLimits', 'LinkParams', 'LinkState', 'LinkStateMachine', 'NeighbourTrack', 'NlosGeometry', 'Obstacles', 'ParamInfo', 'PlanDiagnostics', 'PlanInput', 'PlanOutput', 'PlanStatus', 'Planner', 'PlannerMemory', 'PolygonObstacle', 'PredictedTrajectory', 'RangeBearingMeasurement', 'RangeEstimate', 'SampledPath', 'SetupInput', 'SpatialGrid', 'StateMessage', 'SweepBackend', 'ThreatParams', 'ThreatState', 'TrackEstimate', 'TrackManager', 'TrackManagerParams', 'Zone', 'ZoneRadii', 'arc_step', 'arc_step_exact', 'assess_threat', 'bounding_circle', 'ca_Q', 'ca_phi', 'classify_zone', 'closest_approach', 'detection_range_m', 'expected_signal_counts', 'extrapolate_arc', 'extrapolate_constant_acceleration', 'first_contact_time', 'first_obstacle_contact_time', 'make_planner', 'may_overlap', 'measure_range', 'path_is_clear', 'phase_function', 'plan_global_path', 'planner_names', 'pt_for_detection_range_W', 'range_from_counts', 'range_from_power', 'range_from_power_numeric', 'received_power', 'run_simulation', 'saturate_command', 'seed_form_range', 'to_sampled_path', 'validate_sim_config', 'wrap_angle', 'zone_radii_from_channels']
+__all__: list[str] = ['Atmosphere', 'BoundingCircle', 'CaUkf2D', 'CaUkf3D', 'ChannelModel', 'ChannelParams', 'ChannelSet', 'CircleObstacle', 'ClosestApproach', 'DroneState', 'EVENT_KINDS', 'GlobalPathParams', 'KinematicLimits', 'LinkParams', 'LinkState', 'LinkStateMachine', 'NeighbourTrack', 'NlosGeometry', 'Obstacles', 'ParamInfo', 'PlanDiagnostics', 'PlanInput', 'PlanOutput', 'PlanStatus', 'Planner', 'PlannerMemory', 'PolygonObstacle', 'PredictedTrajectory', 'RangeBearingMeasurement', 'RangeEstimate', 'SampledPath', 'SetupInput', 'SpatialGrid', 'StateMessage', 'SweepBackend', 'ThreatParams', 'ThreatState', 'TrackEstimate', 'TrackManager', 'TrackManagerParams', 'Zone', 'ZoneRadii', 'arc_step', 'arc_step_exact', 'assess_threat', 'bounding_circle', 'ca_Q', 'ca_phi', 'classify_zone', 'closest_approach', 'detection_range_m', 'expected_signal_counts', 'extrapolate_arc', 'extrapolate_constant_acceleration', 'first_contact_time', 'first_obstacle_contact_time', 'make_planner', 'may_overlap', 'measure_range', 'orca_velocity', 'path_is_clear', 'phase_function', 'plan_global_path', 'planner_names', 'pt_for_detection_range_W', 'range_from_counts', 'range_from_power', 'range_from_power_numeric', 'received_power', 'run_simulation', 'saturate_command', 'seed_form_range', 'to_sampled_path', 'validate_sim_config', 'wrap_angle', 'zone_radii_from_channels']
 class DroneState:
     """
     Planar drone state in the inertial frame {E}.
@@ -1486,10 +1486,16 @@ def first_obstacle_contact_time(a: SampledPath, r_m: typing.SupportsFloat | typi
     """
 def make_planner(name: str) -> Planner:
     """
-    Planner by name: uavf, vfh_plus, vfh_star.
+    Planner by name: uavf, vfh_plus, vfh_star, orca.
     """
 def may_overlap(a: BoundingCircle, b: BoundingCircle) -> bool:
     ...
+def orca_velocity(p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], v_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], radius_m: typing.SupportsFloat, v_pref_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], agents_p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], agents_v_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], agents_radius_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], neighbor_dist_m: typing.SupportsFloat = 60.0, max_neighbors: typing.SupportsInt = 10, time_horizon_s: typing.SupportsFloat = 5.0, time_horizon_obst_s: typing.SupportsFloat = 3.0, max_speed_mps: typing.SupportsFloat = 10.0, dt_s: typing.SupportsFloat = 0.1, discs_p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., discs_radius_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    """
+    New holonomic ORCA velocity of one agent (van den Berg et al. 2011): agents' half-planes
+    (reciprocal, the max_neighbors nearest within neighbor_dist_m), static discs' (full
+    responsibility), 2D linear program towards v_pref, 3D fallback when infeasible.
+    """
 def measure_range(channel: ChannelParams, true_range_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], seed: typing.SupportsInt | typing.SupportsIndex = 0) -> dict:
     """
     Noisy ranging (lognormal jitter + Poisson counts) at each true range; returns a dict of arrays range_m, sigma_m (NaN where undetected), counts, detected.
