@@ -215,7 +215,7 @@ void bind_planner_class(py::module_& m) {
            py::arg("plan_input"), py::arg("memory"), py::arg("n_iter"),
            "Mean microseconds per plan() call timed in a C++ loop (memory evolves as in use): "
            "{'wall_us': steady clock, 'cpu_us': this thread's CPU time}.");
-  m.def("make_planner", &make_planner, py::arg("name"), "Planner by name: uavf, vfh_plus, vfh_star.");
+  m.def("make_planner", &make_planner, py::arg("name"), "Planner by name: uavf, vfh_plus, vfh_star, orca.");
   m.def("planner_names", &planner_names);
 }
 

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 import uvswarm as uv
 
-NAMES = ["uavf", "vfh_plus", "vfh_star"]
+NAMES = ["uavf", "vfh_plus", "vfh_star", "orca"]
 DT = 0.1
 RADIUS = 0.5
 
@@ -129,7 +129,8 @@ def test_deterministic(name: str) -> None:
     assert (a.v_cmd_mps, a.omega_cmd_radps, a.status) == (b.v_cmd_mps, b.omega_cmd_radps, b.status)
     np.testing.assert_array_equal(a.diag.histogram, b.diag.histogram)
     np.testing.assert_array_equal(m1.prev_binary, m2.prev_binary)
-    assert a.diag.histogram.shape == (int(pl.get_param("n_sectors")),)
+    if "n_sectors" in pl.param_dict():  # histogram planners (ORCA has no histogram)
+        assert a.diag.histogram.shape == (int(pl.get_param("n_sectors")),)
 
 
 @settings(max_examples=40, deadline=None)
@@ -154,19 +155,21 @@ def test_params_by_name(name: str) -> None:
     infos = pl.params()
     assert infos and all(i.min <= i.value <= i.max and i.doc for i in infos)
     assert set(pl.param_dict()) == {i.name for i in infos}
-    pl.set_param("n_sectors", 90)
-    assert pl.get_param("n_sectors") == 90
-    with pytest.raises(ValueError, match="n_sectors"):
-        pl.set_param("n_sectors", 0)
-    with pytest.raises(ValueError, match="n_sectors"):
-        pl.set_param("n_sectors", 36.5)
+    ip = "n_sectors" if "n_sectors" in pl.param_dict() else "max_neighbors"  # an integer one
+    pl.set_param(ip, 90)
+    assert pl.get_param(ip) == 90
+    with pytest.raises(ValueError, match=ip):
+        pl.set_param(ip, 0)
+    with pytest.raises(ValueError, match=ip):
+        pl.set_param(ip, 36.5)
     with pytest.raises(ValueError, match="safety_margin_m"):
         pl.set_param("safety_margin_m", -1.0)
-    with pytest.raises(ValueError, match="mu1"):
-        pl.set_param("mu1", 1.0)  # mu1 must dominate the other weights
+    if "mu1" in pl.param_dict():
+        with pytest.raises(ValueError, match="mu1"):
+            pl.set_param("mu1", 1.0)  # mu1 must dominate the other weights
     with pytest.raises(ValueError, match="nonexistent"):
         pl.set_param("nonexistent", 1.0)
-    assert pl.get_param("n_sectors") == 90
+    assert pl.get_param(ip) == 90
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "uvswarm/check.hpp"
+#include "uvswarm/orca_planner.hpp"
 #include "uvswarm/uavf.hpp"
 #include "uvswarm/vfh_plus.hpp"
 #include "uvswarm/vfh_star.hpp"
@@ -160,12 +161,13 @@ void direction_to_command(double direction_rad, double h_c, double h_m, double k
   omega_cmd_radps = w;
 }
 
-std::vector<std::string> planner_names() { return {"uavf", "vfh_plus", "vfh_star"}; }
+std::vector<std::string> planner_names() { return {"uavf", "vfh_plus", "vfh_star", "orca"}; }
 
 std::unique_ptr<Planner> make_planner(const std::string& name) {
   if (name == "uavf") return std::make_unique<UavfPlanner>();
   if (name == "vfh_plus") return std::make_unique<VfhPlusPlanner>();
   if (name == "vfh_star") return std::make_unique<VfhStarPlanner>();
+  if (name == "orca") return std::make_unique<OrcaPlanner>();
   std::ostringstream os;
   os << "unknown planner '" << name << "' (known:";
   for (const auto& n : planner_names()) os << ' ' << n;

@@ -141,6 +141,12 @@ void setup_agents(const Planner& planner, std::vector<Agent>& agents) {
   }
 }
 
+bool has_param(const Planner& pl, const std::string& name) {
+  for (const ParamInfo& p : pl.params())
+    if (p.name == name) return true;
+  return false;
+}
+
 bool throws_naming(const std::function<void()>& f, const std::string& field) {
   try {
     f();
@@ -210,7 +216,8 @@ void determinism(const Planner& pl) {
   EXPECT_TRUE(a.status == b.status && a.diag.histogram == b.diag.histogram);
   EXPECT_TRUE(a.diag.blocked == b.diag.blocked && m1.prev_binary == m2.prev_binary);
   EXPECT_TRUE(m1.prev_direction_rad == m2.prev_direction_rad);
-  EXPECT_TRUE(int(a.diag.histogram.size()) == int(pl.get_param("n_sectors")));
+  if (has_param(pl, "n_sectors"))  // histogram planners; ORCA has none
+    EXPECT_TRUE(int(a.diag.histogram.size()) == int(pl.get_param("n_sectors")));
 }
 
 void bad_input(const Planner& pl) {
@@ -254,18 +261,21 @@ void bad_input(const Planner& pl) {
         pl.plan(in, mem);
       },
       "radius"));
-  // Parameters: unknown name, out of range, NaN, non-integer sectors; values stay unchanged.
+  // Parameters: unknown name, out of range, NaN, non-integer for an integer parameter (the
+  // sector count, or ORCA's neighbour count); values stay unchanged.
   std::unique_ptr<Planner> p = make_planner(pl.name());
-  const double n0 = p->get_param("n_sectors");
+  const std::string ip = has_param(*p, "n_sectors") ? "n_sectors" : "max_neighbors";
+  const double n0 = p->get_param(ip);
   EXPECT_TRUE(throws_naming([&] { p->set_param("no_such_param", 1); }, "no_such_param"));
-  EXPECT_TRUE(throws_naming([&] { p->set_param("n_sectors", 0); }, "n_sectors"));
-  EXPECT_TRUE(throws_naming([&] { p->set_param("n_sectors", 36.5); }, "n_sectors"));
+  EXPECT_TRUE(throws_naming([&] { p->set_param(ip, 0); }, ip));
+  EXPECT_TRUE(throws_naming([&] { p->set_param(ip, 36.5); }, ip));
   EXPECT_TRUE(throws_naming([&] { p->set_param("safety_margin_m", -1); }, "safety_margin_m"));
-  EXPECT_TRUE(throws_naming([&] { p->set_param("mu1", NAN); }, "mu1"));
-  EXPECT_TRUE(throws_naming([&] { p->set_param("mu1", 1.0); }, "mu1"));  // mu1 <= sum of others
-  EXPECT_TRUE(p->get_param("n_sectors") == n0);
-  p->set_param("n_sectors", 90);
-  EXPECT_TRUE(p->get_param("n_sectors") == 90);
+  EXPECT_TRUE(throws_naming([&] { p->set_param("safety_margin_m", NAN); }, "safety_margin_m"));
+  if (has_param(*p, "mu1"))  // weighted-cost planners: mu1 must dominate
+    EXPECT_TRUE(throws_naming([&] { p->set_param("mu1", 1.0); }, "mu1"));
+  EXPECT_TRUE(p->get_param(ip) == n0);
+  p->set_param(ip, 90);
+  EXPECT_TRUE(p->get_param(ip) == 90);
   for (const ParamInfo& info : p->params()) {
     EXPECT_TRUE(info.min <= info.value && info.value <= info.max);
     EXPECT_TRUE(!info.doc.empty());
@@ -330,7 +340,7 @@ void swarm_swap(const Planner& pl, int N, bool assert_safe) {
 }  // namespace
 
 int main() {
-  EXPECT_TRUE(planner_names().size() == 3);
+  EXPECT_TRUE(planner_names().size() == 4);
   EXPECT_THROWS(make_planner("vfh"), std::invalid_argument);
   for (const std::string& name : planner_names()) {
     std::cout << "planner " << name << "\n";

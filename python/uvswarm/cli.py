@@ -159,7 +159,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
     r = sub.add_parser("run", help="simulate one encounter")
     r.add_argument("scenario", help="built-in name (see 'uvswarm list') or a .toml file")
-    r.add_argument("--planner", default="uavf", help="uavf | vfh_plus | vfh_star")
+    r.add_argument("--planner", default="uavf", help="uavf | vfh_plus | vfh_star | orca")
     r.add_argument("--seed", type=int, default=0)
     r.add_argument("--threads", type=_positive_int, default=1)
     r.add_argument("--out", default="run", help="output directory (default: run)")
@@ -183,7 +183,7 @@ def build_parser() -> argparse.ArgumentParser:
     pl.set_defaults(func=_cmd_plot)
     c = sub.add_parser("campaign", help="Monte Carlo over scenarios x planners x seeds")
     c.add_argument("--scenarios", nargs="+", default=["scenario1", "scenario2"])
-    c.add_argument("--planners", nargs="+", default=["uavf", "vfh_plus", "vfh_star"])
+    c.add_argument("--planners", nargs="+", default=["uavf", "vfh_plus", "vfh_star", "orca"])
     c.add_argument("--seeds", type=_positive_int, default=20, help="number of seeds")
     c.add_argument("--seed0", type=int, default=0, help="first seed")
     c.add_argument("--perturb-m", type=float, default=0.0,

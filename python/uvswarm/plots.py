@@ -20,8 +20,9 @@ from .metrics import separation_over_time
 
 log = logging.getLogger(__name__)
 
-PLANNER_LABELS = {"uavf": "UAVF", "vfh_plus": "VFH+", "vfh_star": "VFH*"}
-PLANNER_COLORS = {"uavf": "tab:green", "vfh_plus": "tab:red", "vfh_star": "tab:blue"}
+PLANNER_LABELS = {"uavf": "UAVF", "vfh_plus": "VFH+", "vfh_star": "VFH*", "orca": "ORCA"}
+PLANNER_COLORS = {"uavf": "tab:green", "vfh_plus": "tab:red", "vfh_star": "tab:blue",
+                  "orca": "tab:purple"}
 
 
 def _figure(width_in: float, height_in: float, layout: str | None = "constrained"):

@@ -15,7 +15,7 @@ from .scenario import PolygonSpec, Scenario
 Locate = Optional[Callable[[str], Optional[int]]]
 
 #: Planner names used when the C++ core cannot be asked (``_core.planner_names``).
-FALLBACK_PLANNERS: tuple[str, ...] = ("uavf", "vfh_plus", "vfh_star")
+FALLBACK_PLANNERS: tuple[str, ...] = ("uavf", "vfh_plus", "vfh_star", "orca")
 
 
 class ScenarioError(ValueError):

@@ -200,7 +200,7 @@ def simulate(
 
     Args:
         scenario: drones, obstacles and run settings.
-        planner: "uavf" (default), "vfh_plus" or "vfh_star"; the scenario's
+        planner: "uavf" (default), "vfh_plus", "vfh_star" or "orca"; the scenario's
             ``planner_params[planner]`` are applied, then ``planner_params=`` overrides.
         seed: run seed; every random draw comes from (seed, drone id, step), so a run replays
             exactly and does not depend on drone order or ``threads``.

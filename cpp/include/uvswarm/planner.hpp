@@ -179,7 +179,7 @@ template <class P>
 void assign_param(P& p, const std::vector<ParamSpec<P>>& specs, const std::string& planner,
                   const std::string& name, double value);
 
-/// Factory: "uavf", "vfh_plus", "vfh_star". Throws std::invalid_argument for unknown names
+/// Factory: "uavf", "vfh_plus", "vfh_star", "orca". Throws std::invalid_argument for unknown names
 /// (message lists the known ones).
 std::unique_ptr<Planner> make_planner(const std::string& name);
 std::vector<std::string> planner_names();
