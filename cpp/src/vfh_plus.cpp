@@ -33,6 +33,9 @@ const std::vector<ParamSpec<VfhPlusParams>>& vfh_plus_param_specs() {
       VFH_PARAM(v_cruise_mps, 0, 100, false, "reference speed of the speed control [m/s]"),
       VFH_PARAM(goal_tolerance_m, 1e-3, 100, false, "goal radius [m]"),
       VFH_PARAM(obstacle_sample_m, 0.05, 100, false, "polygon boundary sampling [m]"),
+      VFH_PARAM(window_time_s, 0, 60, false,
+                "window sizing: d_max = T·v_max + v_max²/(2|a_min|), b scaled to keep a "
+                "(0: window_radius_m and b as given) [s]"),
   };
   return s;
 }
@@ -58,6 +61,17 @@ void VfhPlusParams::validate() const {
   check_range("v_cruise_mps", v_cruise_mps, 0.0, 100.0);
   check_range("goal_tolerance_m", goal_tolerance_m, 0.0, 100.0, true, false);
   check_range("obstacle_sample_m", obstacle_sample_m, 0.05, 100.0);
+  check_range("window_time_s", window_time_s, 0.0, 60.0);
+}
+
+VfhPlusParams vfh_window(const VfhPlusParams& P, const KinematicLimits& lim) {
+  if (P.window_time_s <= 0.0) return P;
+  VfhPlusParams E = P;
+  const double v = lim.v_max_mps;
+  const double brake = lim.a_min_mps2 < 0.0 ? v * v / (2.0 * std::abs(lim.a_min_mps2)) : 0.0;
+  E.window_radius_m = std::clamp(P.window_time_s * v + brake, 1e-3, 1e4);
+  E.b = (P.a() - 1.0) / (E.window_radius_m * E.window_radius_m);
+  return E;
 }
 
 void baseline_discs(const PlanInput& in, const Vec2& p_m, double margin_m, double range_m,
@@ -119,7 +133,7 @@ void VfhPlusPlanner::set_param(const std::string& name, double value) {
 
 PlanOutput VfhPlusPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   validate_plan_input(in);
-  const VfhPlusParams& P = p_;
+  const VfhPlusParams P = vfh_window(p_, in.limits);
   PlanOutput out;
   if (!mem.initialised) {
     mem.initialised = true;

@@ -233,7 +233,9 @@ void vfh_star_project(const Vec2& p_m, double theta_rad, double dir_rad, double 
 
 PlanOutput VfhStarPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   validate_plan_input(in);
-  const VfhPlusParams& B = p_.base;
+  VfhStarParams E = p_;  // the window sized from the limits (vfh_window), same for every node
+  E.base = vfh_window(p_.base, in.limits);
+  const VfhPlusParams& B = E.base;
   PlanOutput out;
   if (!mem.initialised) {
     mem.initialised = true;
@@ -269,7 +271,7 @@ PlanOutput VfhStarPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     out.diag.chosen_direction_rad = in.self.heading_rad;
     return out;
   }
-  const Lookahead la = lookahead(p_, discs, in.self, r_turn, target, root_binary, cands,
+  const Lookahead la = lookahead(E, discs, in.self, r_turn, target, root_binary, cands,
                                  sector_of(mem.prev_direction_rad, n));
   const int expanded = la.expanded;
   const std::vector<Node>& nodes = la.nodes;

@@ -29,9 +29,21 @@ struct VfhPlusParams {
   double v_cruise_mps = 8.0;      ///< v_ref of the speed control [m/s], [0, 100]
   double goal_tolerance_m = 1.0;  ///< (0, 100]
   double obstacle_sample_m = 1.0; ///< polygon boundary sampling [m], [0.05, 100]
+  /// Active-window sizing rule (docs/algorithm.md §6.2), [0, 60] s: > 0 sizes the window from
+  /// the drone's limits as Ulrich & Borenstein size it for their robot (a few seconds of
+  /// travel plus the braking distance), d_max = window_time_s·v_max + v_max²/(2|a_min|), and
+  /// scales b so that the certainty shape a = 1 + b·d_max² of (window_radius_m, b) is kept;
+  /// 0 uses window_radius_m and b as given.
+  double window_time_s = 3.0;
   void validate() const;
   double a() const { return 1.0 + b * window_radius_m * window_radius_m; }
 };
+
+/// The parameters a decision uses: P itself when window_time_s = 0, else P with
+/// window_radius_m = window_time_s·v_max + v_max²/(2|a_min|) and b = (P.a() - 1)/window_radius_m²
+/// (same a, so m(d) = a - (a - 1)(d/d_max)² keeps its shape over the larger window and the
+/// thresholds block at the same fraction of it).
+VfhPlusParams vfh_window(const VfhPlusParams& P, const KinematicLimits& lim);
 
 /// Current neighbour positions (radius_m as body) and static obstacles near p as world discs.
 void baseline_discs(const PlanInput& in, const Vec2& p_m, double margin_m, double range_m,
