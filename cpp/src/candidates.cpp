@@ -16,6 +16,7 @@ void CandidateParams::validate() const {
   check_range("horizon_s", horizon_s, 0.0, 30.0, true, false);
   check_range("rollout_dt_s", rollout_dt_s, 0.01, 1.0);
   check_range("direction_time_s", direction_time_s, 0.0, 10.0);
+  check_range("omega_accel_max_radps2", omega_accel_max_radps2, 0.1, 1e4);
 }
 
 int CandidateParams::n_steps() const {
@@ -40,7 +41,9 @@ void generate_candidates(const DroneState& s, const KinematicLimits& lim, double
   reachable_speeds(lim, s.v_mps, dt_s, v_lo, v_hi);
   const int nv = (v_hi - v_lo > 1e-9) ? p.n_speeds : 1;
   const int nw = p.n_turn_rates;
-  const double turn_time = p.n_turn_steps() * p.rollout_dt_s;
+  const int K = p.n_steps(), nt = p.n_turn_steps();
+  const double w0 = std::clamp(s.omega_radps, -lim.omega_max_radps, lim.omega_max_radps);
+  std::vector<double> prof(static_cast<std::size_t>(K));
   out.clear();
   out.reserve(std::size_t(nv * nw));
   for (int i = 0; i < nv; ++i) {
@@ -52,10 +55,52 @@ void generate_candidates(const DroneState& s, const KinematicLimits& lim, double
       Candidate c;
       c.v_mps = v;
       c.omega_radps = std::abs(w) < 1e-12 ? 0.0 : w;
-      c.direction_rad = wrap_angle(s.heading_rad + c.omega_radps * turn_time);
+      c.omega0_radps = w0;
+      turn_rate_profile(w0, c.omega_radps, p.d_omega_step(), K, nt, prof.data());
+      double turned = 0.0;
+      for (double wk : prof) turned += wk * p.rollout_dt_s;
+      c.omega_cmd_radps = prof[0];
+      c.direction_rad = wrap_angle(s.heading_rad + turned);
       out.push_back(c);
     }
   }
+}
+
+void turn_rate_profile(double omega0_radps, double omega_target_radps, double d_omega_radps,
+                       int n_steps, int n_turn_steps, double* w_out) {
+  double w = omega0_radps;
+  for (int k = 0; k < n_steps; ++k) {
+    const double target = k < n_turn_steps ? omega_target_radps : 0.0;
+    w += std::clamp(target - w, -d_omega_radps, d_omega_radps);
+    w_out[k] = w;
+  }
+}
+
+void candidate_profile(const Candidate& c, const CandidateParams& p, std::vector<double>& w_out) {
+  w_out.resize(std::size_t(p.n_steps()));
+  turn_rate_profile(c.omega0_radps, c.omega_radps, p.d_omega_step(), p.n_steps(),
+                    p.n_turn_steps(), w_out.data());
+}
+
+void rollout_profile(const DroneState& s, double v_mps, const double* w, double dt_s, int n_steps,
+                     Vec2* p_out, Vec2* u_out) {
+  Vec2 p = s.p_m;
+  double th = s.heading_rad;
+  if (p_out) p_out[0] = p;
+  for (int k = 0; k < n_steps; ++k) {
+    const Vec2 u(std::cos(th + 0.5 * w[k] * dt_s), std::sin(th + 0.5 * w[k] * dt_s));
+    p += (v_mps * dt_s) * u;
+    th += w[k] * dt_s;
+    if (p_out) p_out[k + 1] = p;
+    if (u_out) u_out[k] = u;
+  }
+}
+
+void rollout_candidate(const DroneState& s, const Candidate& c, const CandidateParams& p,
+                       Vec2* p_out) {
+  std::vector<double> w;
+  candidate_profile(c, p, w);
+  rollout_profile(s, c.v_mps, w.data(), p.rollout_dt_s, p.n_steps(), p_out, nullptr);
 }
 
 void rollout_arc(const DroneState& s, double v_mps, double omega_radps, double dt_s, int n_steps,

@@ -46,6 +46,32 @@ double sigma_speed(double v_mps, double omega_radps, double v_pref_mps, const Ki
   return 0.5 * sv + 0.5 * sw;
 }
 
+double sigma_goal_profile(double heading_rad, const double* w, double dt_s, int n_steps,
+                          double goal_bearing_rad) {
+  if (n_steps <= 0) return 0.0;
+  double th = wrap_angle(heading_rad - goal_bearing_rad), sum = 0.0;
+  for (int k = 0; k < n_steps; ++k) {
+    const double half = 0.5 * w[k] * dt_s;
+    sum += std::abs(wrap_near(th + half));
+    th = wrap_near(th + 2.0 * half);
+  }
+  return std::clamp(sum / (kPi * double(n_steps)), 0.0, 1.0);
+}
+
+double sigma_speed_profile(double v_mps, const double* w, int n_steps, double omega0_radps,
+                           double d_omega_max_radps, double v_pref_mps,
+                           const KinematicLimits& lim) {
+  const double span = std::max(v_pref_mps - lim.v_min_mps, lim.v_max_mps - v_pref_mps);
+  const double sv = span > 0.0 ? std::min(1.0, std::abs(v_mps - v_pref_mps) / span) : 0.0;
+  double sw = 0.0;
+  for (int k = 0; k < n_steps; ++k) sw += std::abs(w[k]);
+  sw = n_steps > 0 && lim.omega_max_radps > 0.0
+           ? std::min(1.0, sw / (double(n_steps) * lim.omega_max_radps)) : 0.0;
+  const double dw = n_steps > 0 && d_omega_max_radps > 0.0
+                        ? std::min(1.0, std::abs(w[0] - omega0_radps) / d_omega_max_radps) : 0.0;
+  return (sv + sw + dw) / 3.0;
+}
+
 double sigma_heading(double direction_rad, double heading_rad) {
   return std::abs(wrap_near(direction_rad - heading_rad)) / kPi;
 }

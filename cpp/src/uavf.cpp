@@ -37,6 +37,8 @@ const std::vector<Spec>& specs() {
       UAVF_PARAM("rollout_dt_s", cand.rollout_dt_s, 0.01, 1, false, "roll-out spacing [s]"),
       UAVF_PARAM("direction_time_s", cand.direction_time_s, 0, 10, false,
                  "tau of a candidate's direction alpha + omega·tau/2 [s]"),
+      UAVF_PARAM("omega_accel_max_radps2", cand.omega_accel_max_radps2, 0.1, 1e4, false,
+                 "turn-acceleration limit of the primitives' turn-rate profiles [rad/s²]"),
       UAVF_PARAM("mu1", mu.mu1, 0, 1e3, false, "weight of sigma_t (goal), > mu2+mu3+mu4"),
       UAVF_PARAM("mu2", mu.mu2, 0, 1e3, false, "weight of sigma_v (speed, turn rate)"),
       UAVF_PARAM("mu3", mu.mu3, 0, 1e3, false, "weight of sigma_h (heading change)"),
@@ -295,13 +297,16 @@ void score(const UavfParams& P, const PlanInput& in, const Scene& sc, double pre
   const double v_pref = preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits);
   const double beta_t = std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x());
   out.resize(cands.size());
-  const int K = P.cand.n_steps(), nt = P.cand.n_turn_steps();
+  const int K = P.cand.n_steps();
+  std::vector<double> w;
   for (std::size_t i = 0; i < cands.size(); ++i) {
     const Candidate& c = cands[i];
     Scored& s = out[i];
     s.c = c;
-    s.terms.sigma_t = sigma_goal(in.self.heading_rad, c.omega_radps, P.cand.rollout_dt_s, nt, K, beta_t);
-    s.terms.sigma_v = sigma_speed(c.v_mps, c.omega_radps, v_pref, in.limits);
+    candidate_profile(c, P.cand, w);  // costs over the horizon of the turn-rate profile (§5.4)
+    s.terms.sigma_t = sigma_goal_profile(in.self.heading_rad, w.data(), P.cand.rollout_dt_s, K, beta_t);
+    s.terms.sigma_v = sigma_speed_profile(c.v_mps, w.data(), K, c.omega0_radps,
+                                          P.cand.d_omega_step(), v_pref, in.limits);
     s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);
     s.terms.sigma_d = sigma_direction(c.direction_rad, prev_dir);
     s.cost = s.terms.total(P.mu);
@@ -333,7 +338,6 @@ constexpr double kTtcTie_s = 0.1;
 std::size_t fallback(const UavfParams& P, const PlanInput& in, const Scene& sc,
                      const std::vector<Candidate>& cands, const std::vector<std::size_t>& order,
                      const std::vector<double>& bound, SampledPath& path, PlanStatus& status) {
-  const int K = P.cand.n_steps(), nt = P.cand.n_turn_steps();
   std::vector<std::size_t> by_bound = order;
   std::stable_sort(by_bound.begin(), by_bound.end(),
                    [&](std::size_t a, std::size_t b) { return bound[a] > bound[b]; });
@@ -341,8 +345,7 @@ std::size_t fallback(const UavfParams& P, const PlanInput& in, const Scene& sc,
   double best_t = -1.0;
   for (std::size_t idx : by_bound) {
     if (bound[idx] < best_t - kTtcTie_s) break;
-    rollout_arc(in.self, cands[idx].v_mps, cands[idx].omega_radps, path.dt_s, K, nt,
-                path.p_m.data(), nullptr);
+    rollout_candidate(in.self, cands[idx], P.cand, path.p_m.data());
     ttc[idx] = contact(P, in, sc, path, true);
     best_t = std::max(best_t, ttc[idx]);
   }
@@ -392,13 +395,12 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   std::vector<Scored> sc_c;
   score(P, in, sc, prev_dir, cands, sc_c);
   const std::vector<std::size_t> order = evaluation_order(sc_c);
-  const int K = P.cand.n_steps(), nt = P.cand.n_turn_steps();
+  const int K = P.cand.n_steps();
   SampledPath path{0.0, P.cand.rollout_dt_s, std::vector<Vec2>(std::size_t(K + 1))};
   long chosen = -1;
   std::vector<double> bound(sc_c.size(), HUGE_VAL);
   for (std::size_t idx : order) {
-    rollout_arc(in.self, cands[idx].v_mps, cands[idx].omega_radps, path.dt_s, K, nt,
-                path.p_m.data(), nullptr);
+    rollout_candidate(in.self, cands[idx], P.cand, path.p_m.data());
     ++out.diag.candidates_evaluated;
     bound[idx] = contact(P, in, sc, path, false);
     if (std::isinf(bound[idx])) {
@@ -409,7 +411,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   }
   if (chosen < 0) chosen = long(fallback(P, in, sc, cands, order, bound, path, out.status));
   const Scored& c = sc_c[std::size_t(chosen)];
-  double v = c.c.v_mps, w = c.c.omega_radps;
+  double v = c.c.v_mps, w = c.c.omega_cmd_radps;  // the profile's first step
   saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);
   out.v_cmd_mps = v;
   out.omega_cmd_radps = w;

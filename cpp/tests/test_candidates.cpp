@@ -30,6 +30,7 @@ static void test_reachable() {
 static void test_grid() {
   KinematicLimits lim;
   CandidateParams p;
+  p.omega_accel_max_radps2 = 1e4;  // step profile: the seed's constant-omega primitives
   DroneState s;
   s.heading_rad = 0.3;
   s.v_mps = 5.0;
@@ -58,6 +59,58 @@ static void test_grid() {
   EXPECT_THROWS(([] { CandidateParams q; q.n_speeds = 0; q.validate(); })(), std::invalid_argument);
   EXPECT_THROWS(([] { CandidateParams q; q.horizon_s = -1; q.validate(); })(), std::invalid_argument);
   EXPECT_TRUE(p.n_steps() == 30 && p.n_turn_steps() == 5);
+  EXPECT_THROWS(([] { CandidateParams q; q.omega_accel_max_radps2 = 0; q.validate(); })(),
+                std::invalid_argument);
+}
+
+/// Turn-rate profiles: every step (the first from the current omega too) changes omega by at
+/// most alpha·dt, the target is held until tau, then omega returns to 0; the candidate's
+/// direction and first command come from that profile; its roll-out is iterated arc_step.
+static void test_profiles() {
+  KinematicLimits lim;
+  CandidateParams p;  // alpha = 8 rad/s², dt = 0.1 s: 0.8 rad/s per step
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  bool steps_ok = true, dir_ok = true, cmd_ok = true, ends_ok = true;
+  double max_err = 0.0;
+  for (int trial = 0; trial < 100; ++trial) {
+    DroneState s;
+    s.p_m = {5 * u(rng), 5 * u(rng)};
+    s.heading_rad = kPi * u(rng);
+    s.v_mps = 5.0 + 4.0 * u(rng);
+    s.omega_radps = 4.0 * u(rng);
+    std::vector<Candidate> cands;
+    generate_candidates(s, lim, 0.1, p, cands);
+    for (const Candidate& c : cands) {
+      std::vector<double> w;
+      candidate_profile(c, p, w);
+      double prev = s.omega_radps, turned = 0.0;
+      for (double wk : w) {
+        steps_ok = steps_ok && std::abs(wk - prev) <= p.d_omega_step() + 1e-12;
+        prev = wk;
+        turned += wk * p.rollout_dt_s;
+      }
+      ends_ok = ends_ok && std::abs(w.back()) < 1e-12;  // 3 s horizon: back to straight
+      dir_ok = dir_ok && std::abs(wrap_angle(c.direction_rad - s.heading_rad - turned)) < 1e-12;
+      cmd_ok = cmd_ok && c.omega_cmd_radps == w[0] && c.omega0_radps == s.omega_radps;
+      std::vector<Vec2> pos(std::size_t(p.n_steps() + 1));
+      rollout_candidate(s, c, p, pos.data());
+      DroneState q = s;
+      for (int k = 0; k < p.n_steps(); ++k) {
+        q = arc_step(q, c.v_mps, w[std::size_t(k)], p.rollout_dt_s);
+        max_err = std::max(max_err, (q.p_m - pos[std::size_t(k + 1)]).norm());
+      }
+    }
+  }
+  EXPECT_TRUE(steps_ok && dir_ok && cmd_ok && ends_ok);
+  // A ramp reaches its target: from 0 to 4 rad/s at 0.8 rad/s per step in 5 steps, held.
+  std::vector<double> w(30);
+  turn_rate_profile(0.0, 4.0, 0.8, 30, 10, w.data());
+  EXPECT_NEAR(w[0], 0.8, 1e-12);
+  EXPECT_NEAR(w[4], 4.0, 1e-12);
+  EXPECT_NEAR(w[9], 4.0, 1e-12);
+  EXPECT_NEAR(w[10], 3.2, 1e-12);
+  EXPECT_NEAR(w[14], 0.0, 1e-12);
 }
 
 static void test_rollout() {
@@ -103,6 +156,7 @@ static void test_rollout() {
 int main() {
   test_reachable();
   test_grid();
+  test_profiles();
   test_rollout();
   return uvswarm_test::report("test_candidates");
 }

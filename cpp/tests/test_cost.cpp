@@ -1,7 +1,9 @@
 /// @file test_cost.cpp
 /// @brief The seed's cost B(c): weight validation (mu1 > mu2 + mu3 + mu4) and each normalised
 /// term against closed forms.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -62,5 +64,27 @@ int main() {
   EXPECT_NEAR(sigma_speed(0.0, 4.0, 8.0, lim), 1.0, 1e-15);
   EXPECT_NEAR(sigma_speed(10.0, 0.0, 8.0, lim), 0.5 * 2.0 / 8.0, 1e-15);
   EXPECT_NEAR(sigma_speed(4.0, 2.0, 8.0, lim), 0.5 * 0.5 + 0.25, 1e-15);
+  // Over a profile: sigma_goal_profile equals sigma_goal for the step profile (omega for
+  // n_turn steps, then 0), for random headings, bearings and turn rates.
+  {
+    double max_d = 0.0;
+    for (int i = 0; i < 200; ++i) {
+      const double h = -3.0 + 0.03 * i, om = -4.0 + 0.04 * i, beta = 2.5 - 0.025 * i;
+      const int nt = i % 31;
+      std::vector<double> w(30, 0.0);
+      for (int k = 0; k < nt; ++k) w[std::size_t(k)] = om;
+      max_d = std::max(max_d, std::abs(sigma_goal_profile(h, w.data(), 0.1, 30, beta) -
+                                       sigma_goal(h, om, 0.1, nt, 30, beta)));
+    }
+    EXPECT_TRUE(max_d < 1e-12);
+    // sigma_v over a profile: thirds of speed, mean |omega| and the change from omega_0.
+    const std::vector<double> w = {0.8, 1.6, 2.4, 2.4};
+    EXPECT_NEAR(sigma_speed_profile(8.0, w.data(), 4, 0.0, 0.8, 8.0, lim),
+                (0.0 + 7.2 / 16.0 + 1.0) / 3.0, 1e-15);
+    EXPECT_NEAR(sigma_speed_profile(0.0, w.data(), 4, 1.2, 0.8, 8.0, lim),
+                (1.0 + 7.2 / 16.0 + 0.5) / 3.0, 1e-15);
+    const std::vector<double> z(4, 0.0);
+    EXPECT_NEAR(sigma_speed_profile(8.0, z.data(), 4, 0.0, 0.8, 8.0, lim), 0.0, 0.0);
+  }
   return uvswarm_test::report("test_cost");
 }

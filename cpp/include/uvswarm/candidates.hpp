@@ -18,7 +18,14 @@ struct CandidateParams {
   double rollout_dt_s = 0.1;      ///< roll-out sample spacing [s], [0.01, 1]
   double direction_time_s = 0.5;  ///< tau: a primitive turns at omega for tau, then flies
                                   ///< straight; its direction is alpha + omega·tau [s], [0, 10]
+  /// Turn-acceleration limit |d omega/dt| of the primitives' turn-rate profiles [rad/s²],
+  /// [0.1, 1e4]: the turn rate moves from the current omega towards the candidate's at most
+  /// this fast, holds it for tau, and returns to 0 as fast (1e4: the step profile of the seed's
+  /// constant-omega primitives). docs/algorithm.md §5.3.
+  double omega_accel_max_radps2 = 8.0;
   void validate() const;
+  /// Largest turn-rate change per roll-out step, omega_accel_max·rollout_dt [rad/s].
+  double d_omega_step() const { return omega_accel_max_radps2 * rollout_dt_s; }
   /// Roll-out steps K = round(horizon / rollout_dt) (>= 1).
   int n_steps() const;
   /// Turning steps round(tau / rollout_dt), at most K.
@@ -30,9 +37,27 @@ struct CandidateParams {
 /// plant flies (v, omega) for one period and the planner decides again).
 struct Candidate {
   double v_mps = 0.0;         ///< speed held over the horizon [m/s]
-  double omega_radps = 0.0;   ///< turn rate for the first tau seconds [rad/s]
-  double direction_rad = 0.0; ///< heading after the turn alpha + omega·tau, wrapped (-pi, pi]
+  double omega_radps = 0.0;   ///< target turn rate for the first tau seconds [rad/s]
+  double direction_rad = 0.0; ///< heading at the end of the roll-out, wrapped (-pi, pi]
+  double omega0_radps = 0.0;  ///< turn rate the profile starts from (the drone's current one)
+  double omega_cmd_radps = 0.0;  ///< the profile's first step: the command for this period
 };
+
+/// Turn-rate profile of a primitive over n_steps roll-out steps (held constant within each):
+/// from omega0 towards omega_target by at most d_omega per step while k < n_turn_steps, then
+/// towards 0 by at most d_omega per step. Writes n_steps values to w_out.
+void turn_rate_profile(double omega0_radps, double omega_target_radps, double d_omega_radps,
+                       int n_steps, int n_turn_steps, double* w_out);
+
+/// The profile of candidate c (omega0 = c.omega0_radps, d_omega = p.d_omega_step()), into w_out
+/// (resized to p.n_steps()).
+void candidate_profile(const Candidate& c, const CandidateParams& p, std::vector<double>& w_out);
+
+/// Rolls a turn-rate profile out with the seed's G_B step by step: p_{k+1} = p_k + v·dt·u_k,
+/// u_k = (cos, sin)(theta_k + w_k·dt/2), theta_{k+1} = theta_k + w_k·dt (equals iterated
+/// arc_step). Writes n_steps+1 positions and n_steps chord directions (either may be null).
+void rollout_profile(const DroneState& s, double v_mps, const double* w, double dt_s, int n_steps,
+                     Vec2* p_out, Vec2* u_out);
 
 /// Reachable speed window in one control period: [max(v_min, v0 + a_min·dt),
 /// min(v_max, v0 + a_max·dt)]; when v0 lies outside [v_min, v_max] the window is clamped to
@@ -41,10 +66,16 @@ void reachable_speeds(const KinematicLimits& lim, double v0_mps, double dt_s, do
                       double& v_hi_mps);
 
 /// The candidate set: n_speeds levels spread evenly over the reachable window (one level when
-/// the window is a point) times n_turn_rates levels over [-omega_max, omega_max] (omega = 0,
-/// straight flight, included for odd counts). Ordered speed-major, omega ascending.
+/// the window is a point) times n_turn_rates target levels over [-omega_max, omega_max]
+/// (omega = 0, straight flight, included for odd counts), each reached from the current turn
+/// rate s.omega_radps by its turn_rate_profile. Ordered speed-major, omega ascending.
 void generate_candidates(const DroneState& s, const KinematicLimits& lim, double dt_s,
                          const CandidateParams& p, std::vector<Candidate>& out);
+
+/// Rolls candidate c out over the horizon: candidate_profile + rollout_profile at p.rollout_dt_s
+/// (p.n_steps() + 1 positions into p_out).
+void rollout_candidate(const DroneState& s, const Candidate& c, const CandidateParams& p,
+                       Vec2* p_out);
 
 /// Rolls a primitive out with the seed's G_B over n_steps periods of dt (the plant applies
 /// commands with arc_step): p_{k+1} = p_k + v·dt·u_k with chord direction

@@ -47,6 +47,23 @@ double preferred_speed(double d_goal_m, double v_cruise_mps, double goal_toleran
 /// would never leave) plus turn-rate magnitude.
 double sigma_speed(double v_mps, double omega_radps, double v_pref_mps, const KinematicLimits& lim);
 
+/// sigma_t over a primitive's turn-rate profile w_0..w_{K-1} (candidates.hpp
+/// turn_rate_profile): the mean over the K roll-out steps of |wrap(theta_k + w_k·dt/2 -
+/// beta_t)|/pi, theta_k = heading + dt·(w_0 + ... + w_{k-1}) the G_B chord direction of step k.
+/// Equals sigma_goal for the step profile (w = omega for n_turn steps, then 0).
+double sigma_goal_profile(double heading_rad, const double* w, double dt_s, int n_steps,
+                          double goal_bearing_rad);
+
+/// sigma_v over the horizon for a turn-rate profile, in [0, 1]:
+///   (|v - v_pref|/max(v_pref - v_min, v_max - v_pref) + mean_k |w_k|/omega_max
+///    + |w_0 - omega_0|/d_omega_max) / 3,
+/// the seed's "high speeds and turn rates" (speed away from v_pref, turn rate over the horizon)
+/// plus the change of the turn rate between two decisions (omega_0 = the current turn rate,
+/// d_omega_max the largest change per period, so the term is in [0, 1]).
+double sigma_speed_profile(double v_mps, const double* w, int n_steps, double omega0_radps,
+                           double d_omega_max_radps, double v_pref_mps,
+                           const KinematicLimits& lim);
+
 /// sigma_h(c, phi_i/phi_{i-1}) = |wrap(direction - heading)| / pi, in [0, 1].
 double sigma_heading(double direction_rad, double heading_rad);
 
