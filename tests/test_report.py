@@ -63,6 +63,11 @@ def test_claims_reflect_the_runs(s1_metrics):
     assert claims["UAVF makespan (total travel time) below VFH*'s"]["holds"]      # 10 vs 8 m/s
     assert not claims["UAVF total path length below VFH*'s"]["holds"]            # both straight
     assert claims["VFH+ least smooth (largest heading-change integral)"]["holds"]  # wiggle
+    rows = aggregate(s1_metrics)
+    for f, what in (("jerk_rms_mps3", "jerk RMS"), ("turn_rate_rms_radps", "turn-rate RMS")):
+        means = {r["planner"]: r[f]["mean"] for r in rows}
+        c = claims[f"UAVF smoothest: lowest {what} of all planners"]
+        assert c["holds"] == (min(means, key=means.get) == "uavf"), (means, c)
 
 
 def test_markdown_has_seed_columns_ours_and_verdicts(s1_metrics):

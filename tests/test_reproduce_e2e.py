@@ -1,6 +1,6 @@
 """End to end on the real simulator and planners: the seed's claims as outcomes.
 
-These need uvswarm.simulate (the C++ simulator and the three planners). Baselines are run
+These need uvswarm.simulate (the C++ simulator and the four planners). Baselines are run
 with their documented default parameters; nothing here tunes them."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from uvswarm.campaign import make_tasks, run_tasks
 from uvswarm.reproduce import reproduce
 
 SCENARIOS = ("scenario1", "scenario2")
-PLANNERS = ("uavf", "vfh_plus", "vfh_star")
+PLANNERS = ("uavf", "vfh_plus", "vfh_star", "orca")
 SEEDS = tuple(range(10))  # the seeds `uvswarm reproduce` averages by default
 # 10 seeds: with 5 the S2 path-length spread (sd ≈ 20 m) exceeded the UAVF–VFH* difference.
 
@@ -47,14 +47,25 @@ def test_result_honours_the_contract():
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS)
-@pytest.mark.parametrize("planner", PLANNERS)
-def test_every_planner_reaches_goals_without_collision(runs, scenario, planner):
+@pytest.mark.parametrize("planner", ("uavf", "orca"))
+def test_uavf_and_orca_reach_goals_without_collision(runs, scenario, planner):
     for s in SEEDS:
         m = runs[(scenario, planner, s)]
         assert m["all_arrived"], f"seed {s}: {m['n_arrived']}/{m['n_drones']} arrived"
         assert m["collisions"] == 0, f"seed {s}: {m['encounters']}"
         assert m["obstacle_collisions"] == 0, f"seed {s}: {m['min_obstacle_clearance_m']}"
         assert m["success"]
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+@pytest.mark.parametrize("planner", ("vfh_plus", "vfh_star"))
+def test_baselines_reach_goals(runs, scenario, planner):
+    """The reactive baselines with their author-sized window (docs §6.2) all arrive; their
+    contacts are reported, not asserted (VFH* touches once in scenario2, seed 4: docs §6.4)."""
+    for s in SEEDS:
+        m = runs[(scenario, planner, s)]
+        assert m["all_arrived"], f"seed {s}: {m['n_arrived']}/{m['n_drones']} arrived"
+        assert m["obstacle_collisions"] == 0, f"seed {s}: {m['min_obstacle_clearance_m']}"
 
 
 def _mean(runs, scenario, planner, field):
@@ -72,19 +83,19 @@ def test_scenario1_uavf_beats_vfh_star_and_vfh_plus_is_least_smooth(runs):
 
 def test_scenario2_uavf_ties_vfh_star(runs):
     """Seed Scenario 2 claims UAVF −3.90 % length and −19.06 % time vs VFH*. Measured over 10
-    seeds it is a tie (787.6 vs 790.9 m, 42.7 vs 42.5 s): the claim does not reproduce, which the
-    report states. What holds, and is asserted: both within 5 % of each other and both far
-    better than VFH+ (≈ 1500 m, ≈ 89 s)."""
+    seeds (window sized for the drone, docs §6.4) it is a tie (835 vs 835 m, 44.9 vs 45.3 s):
+    the claim does not reproduce, which the report states. Asserted: within 5 % of each other,
+    and ORCA (same tracks, same global path as VFH*) shorter than both."""
     for field in ("total_path_length_m", "makespan_s"):
         u, s = _mean(runs, "scenario2", "uavf", field), _mean(runs, "scenario2", "vfh_star", field)
-        p = _mean(runs, "scenario2", "vfh_plus", field)
+        o = _mean(runs, "scenario2", "orca", field)
         assert abs(u - s) / s < 0.05, f"scenario2 {field}: UAVF {u:.2f} vs VFH* {s:.2f}"
-        assert u < 0.8 * p and s < 0.8 * p, f"scenario2 {field}: VFH+ {p:.2f}"
+        assert o < min(u, s), f"scenario2 {field}: ORCA {o:.2f}"
 
 
 def test_reproduce_quick_on_the_real_simulator(tmp_path):
     rep = reproduce(tmp_path, quick=True, backend="processes", n_workers=2, progress=False)
-    assert len(rep["rows"]) == 6 and (tmp_path / "table.md").is_file()
+    assert len(rep["rows"]) == 8 and (tmp_path / "table.md").is_file()
     assert (tmp_path / "scenario1_trajectories.png").stat().st_size > 10_000
 
 

@@ -16,7 +16,7 @@ from uvswarm.result import EVENT_KINDS, Result
 from uvswarm.scenario import CircleSpec, DroneSpec, Scenario
 from uvswarm.simulate import OVERRIDE_KEYS, simulate
 
-PLANNERS = ("uavf", "vfh_plus", "vfh_star")
+PLANNERS = ("uavf", "vfh_plus", "vfh_star", "orca")
 
 
 def crossing(t_max_s: float = 30.0) -> Scenario:

@@ -16,8 +16,8 @@ import numpy as np
 
 from .metrics import RunMetrics, jsonable
 
-PLANNER_ORDER = ("vfh_plus", "vfh_star", "uavf")
-PLANNER_LABELS = {"uavf": "UAVF", "vfh_plus": "VFH+", "vfh_star": "VFH*"}
+PLANNER_ORDER = ("vfh_plus", "vfh_star", "orca", "uavf")
+PLANNER_LABELS = {"uavf": "UAVF", "vfh_plus": "VFH+", "vfh_star": "VFH*", "orca": "ORCA"}
 
 #: Seed table "Path Length (m) / Travel Time (s)" (reference only, never used as results).
 SEED_RESULTS: dict[tuple[str, str], tuple[float, float]] = {
@@ -153,6 +153,15 @@ def check_claims(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                            "holds": top == "vfh_plus",
                            "detail": ", ".join(f"{PLANNER_LABELS.get(k, k)} {v:.2f} rad"
                                                for k, v in hc.items())})
+        if u is not None and len(mine) > 1:
+            for f, what, unit in (("jerk_rms_mps3", "jerk RMS", "m/s³"),
+                                  ("turn_rate_rms_radps", "turn-rate RMS", "rad/s")):
+                val = {r["planner"]: _mean(r, f) for r in mine}
+                fin = {k: v for k, v in val.items() if math.isfinite(v)}
+                claims.append({"scenario": sc, "claim": f"UAVF smoothest: lowest {what} of all "
+                               "planners", "holds": bool(fin) and min(fin, key=fin.get) == "uavf",
+                               "detail": ", ".join(f"{_label(k)} {v:.3g} {unit}"
+                                                   for k, v in val.items())})
     return claims
 
 

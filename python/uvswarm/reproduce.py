@@ -1,5 +1,5 @@
-"""``uvswarm reproduce``: the seed's two scenarios with UAVF, VFH+ and VFH* over several seeds,
-the comparison table next to the seed's numbers, and the figures.
+"""``uvswarm reproduce``: the seed's two scenarios with UAVF, VFH+, VFH* and ORCA over several
+seeds, the comparison table next to the seed's numbers, and the figures.
 
 Writes into ``out_dir``: ``table.md``, ``results.json``, ``scenarios/<name>.toml`` (exactly what
 ran), ``<scenario>_trajectories.png``, ``<scenario>_separation.png``, ``<scenario>_ukf.png``
