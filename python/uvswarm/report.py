@@ -39,6 +39,14 @@ SEED_UKF: dict[str, tuple[float, float, float]] = {
     "scenario2": (2.71, 0.57, 0.069),
 }
 
+#: Notes printed under a scenario's table (where a comparison needs context from docs/bench).
+SENSITIVITY_NOTE: dict[str, str] = {
+    "scenario1": ("Note: in this encounter VFH+ and VFH* lock side by side after the crossing for "
+                  "every active window (18–68 m) and threshold pair tried, 48 of 48 "
+                  "configurations (docs/algorithm.md §6.1, `python bench/bench_fair.py "
+                  "sensitivity`): the percentages against VFH* measure that lock."),
+}
+
 #: Relative difference below which two means count as equal in claim checks (float noise).
 REL_TOL = 1e-6
 
@@ -268,6 +276,8 @@ def render_markdown(rows: Sequence[dict[str, Any]], meta: Mapping[str, Any] | No
         out += [f"## {sc}", "", *_seed_table(sc, mine)]
         if sc in imp:
             out += ["", _improvement_line(sc, imp[sc])]
+        if sc in SENSITIVITY_NOTE:
+            out += ["", SENSITIVITY_NOTE[sc]]
         out += ["", *_extended_table(sc, mine), ""]
     out += _ukf_table(rows)
     out += ["## Seed claims checked against our runs", ""]
