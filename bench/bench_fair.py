@@ -157,8 +157,8 @@ def sensitivity(a: argparse.Namespace) -> dict[str, Any]:
 
 def campaign(a: argparse.Namespace) -> dict[str, Any]:
     fams = (*SEED_SCENARIOS, "head_on")
-    tasks = [Task(fams[i % len(fams)], pl, i, perturb_m=a.perturb) for i in range(a.runs)
-             for pl in a.planners]
+    tasks = [Task(fams[i % len(fams)], pl, i, perturb_m=a.perturb)
+             for i in range(a.start, a.start + a.runs) for pl in a.planners]
     ms = _run(tasks, a.workers)
     for m in ms:
         m["family"] = m["scenario"]
@@ -199,6 +199,7 @@ def main() -> None:
     ap.add_argument("--out", default="bench/results")
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--runs", type=int, default=500)
+    ap.add_argument("--start", type=int, default=0, help="campaign: first run index (chunks)")
     ap.add_argument("--perturb", type=float, default=10.0)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--planners", nargs="+", default=list(PLANNERS))

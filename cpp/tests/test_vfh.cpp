@@ -36,7 +36,17 @@ PlanInput input(const std::vector<NeighbourTrack>* nbs) {
 
 void test_vfh_plus_histogram_and_choice() {
   VfhPlusPlanner pl;
-  const VfhPlusParams& P = pl.parameters();
+  // The window sized from the limits (vfh_window, window_time_s = 3 s): d_max = 3·10 + 10²/12.
+  const VfhPlusParams P = vfh_window(pl.parameters(), KinematicLimits{});
+  EXPECT_NEAR(P.window_radius_m, 30.0 + 100.0 / 12.0, 1e-12);
+  EXPECT_NEAR(P.a(), pl.parameters().a(), 1e-12);  // certainty shape a kept, b scaled
+  EXPECT_NEAR(P.a() - P.b * P.window_radius_m * P.window_radius_m, 1.0, 1e-12);
+  {
+    VfhPlusParams fixed = pl.parameters();
+    fixed.window_time_s = 0.0;  // the fixed window, as configured
+    const VfhPlusParams same = vfh_window(fixed, KinematicLimits{});
+    EXPECT_TRUE(same.window_radius_m == fixed.window_radius_m && same.b == fixed.b);
+  }
   std::vector<NeighbourTrack> nbs = {track({10, 0}, {-5, 0})};
   PlanInput in = input(&nbs);
   PlannerMemory mem;
@@ -63,7 +73,7 @@ void test_vfh_plus_histogram_and_choice() {
   EXPECT_NEAR(o.diag.chosen_direction_rad, wrap_angle(sector_angle(70 - P.s_max / 2, 72)), 1e-12);
   EXPECT_TRUE(o.omega_cmd_radps < 0.0);
   // Current positions only: a neighbour outside the window that will cross ahead is ignored.
-  std::vector<NeighbourTrack> far = {track({15, -20}, {0, 10})};
+  std::vector<NeighbourTrack> far = {track({15, -40}, {0, 10})};  // 42.7 m > d_max
   PlanInput in2 = input(&far);
   PlannerMemory mem2;
   const PlanOutput o2 = pl.plan(in2, mem2);
