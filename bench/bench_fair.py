@@ -74,7 +74,7 @@ def _fmt(v: float | None, nd: int = 1) -> str:
 
 def table(rows: Sequence[dict[str, Any]], group: str = "scenario") -> str:
     out = [f"| {group} | planner | runs | success | collisions | path [m] | makespan [s] | "
-           "turn-rate RMS [rad/s] | jerk RMS [m/s³] | min gap [m] |",
+           "turn-rate RMS [rad/s] | jerk RMS [m/s³] | mean min gap [m] |",
            "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         out.append(f"| {r[group]} | {r['planner']} | {r['n_runs']} | {r['n_success']} | "
