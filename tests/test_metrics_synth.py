@@ -131,7 +131,7 @@ def test_crossing_pair_minimum_is_the_offset():
     assert np.argmin(d) == 40 and math.isclose(d.min(), 3.0, abs_tol=1e-12)
 
 
-FAKE_SPEED = {"uavf": 10.0, "vfh_star": 8.0, "vfh_plus": 9.0}
+FAKE_SPEED = {"uavf": 10.0, "vfh_star": 8.0, "vfh_plus": 9.0, "orca": 8.5}
 
 
 def fake_simulate(scenario: Scenario, planner: str = "uavf", seed: int = 0,

@@ -24,7 +24,7 @@ def test_reproduce_writes_everything(tmp_path):
     gif = tmp_path / "scenario2_uavf.gif"
     assert Image.open(gif).n_frames == 12 and gif.stat().st_size < 3_000_000
     doc = json.loads((tmp_path / "results.json").read_text())
-    assert len(doc["runs"]) == 2 * 3 * 2 and len(rep["rows"]) == 6
+    assert len(doc["runs"]) == 2 * 4 * 2 and len(rep["rows"]) == 8  # 2 scenarios, 4 planners
     assert rep["table_md"] == (tmp_path / "table.md").read_text()
     assert "UAVF vs VFH* (ours)" in rep["table_md"]
 
@@ -37,7 +37,7 @@ def test_quick_runs_one_seed_without_gif(tmp_path):
 
 
 def test_failed_run_aborts(tmp_path):
-    with pytest.raises(ReproduceError, match=r"6 of 12 runs failed.*simulated failure"):
+    with pytest.raises(ReproduceError, match=r"8 of 16 runs failed.*simulated failure"):
         reproduce(tmp_path, seeds=2, backend="serial", simulate_fn=failing_simulate,
                   progress=False)
 
