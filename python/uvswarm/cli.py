@@ -224,7 +224,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
     r = sub.add_parser("run", help="simulate one encounter")
     r.add_argument("scenario", help="built-in name (see 'uvswarm list') or a .toml file")
-    r.add_argument("--planner", default="uavf", help="uavf | vfh_plus | vfh_star")
+    r.add_argument("--planner", default="uavf", help="uavf | vfh_plus | vfh_star | orca")
     r.add_argument("--seed", type=int, default=0)
     r.add_argument("--threads", type=_positive_int, default=1)
     r.add_argument("--out", default="run", help="output directory (default: run)")

@@ -17,8 +17,8 @@ import numpy as np
 from .campaign_store import atomic_write_text
 from .metrics import RunMetrics, jsonable
 
-PLANNER_ORDER = ("vfh_plus", "vfh_star", "uavf")
-PLANNER_LABELS = {"uavf": "UAVF", "vfh_plus": "VFH+", "vfh_star": "VFH*"}
+PLANNER_ORDER = ("vfh_plus", "vfh_star", "orca", "uavf")
+PLANNER_LABELS = {"uavf": "UAVF", "vfh_plus": "VFH+", "vfh_star": "VFH*", "orca": "ORCA"}
 
 #: Seed table "Path Length (m) / Travel Time (s)" (reference only, never used as results).
 SEED_RESULTS: dict[tuple[str, str], tuple[float, float]] = {
@@ -38,6 +38,14 @@ SEED_IMPROVEMENT: dict[str, tuple[float, float]] = {
 SEED_UKF: dict[str, tuple[float, float, float]] = {
     "scenario1": (3.07, 0.61, 0.050),
     "scenario2": (2.71, 0.57, 0.069),
+}
+
+#: Notes printed under a scenario's table (where a comparison needs context from docs/bench).
+SENSITIVITY_NOTE: dict[str, str] = {
+    "scenario1": ("Note: in this encounter VFH+ and VFH* lock side by side after the crossing for "
+                  "every active window (18–68 m) and threshold pair tried, 48 of 48 "
+                  "configurations (docs/algorithm.md §6.1, `python bench/bench_fair.py "
+                  "sensitivity`): the percentages against VFH* measure that lock."),
 }
 
 #: Relative difference below which two means count as equal in claim checks (float noise).
@@ -156,6 +164,15 @@ def check_claims(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                            "holds": top == "vfh_plus",
                            "detail": ", ".join(f"{PLANNER_LABELS.get(k, k)} {v:.2f} rad"
                                                for k, v in hc.items())})
+        if u is not None and len(mine) > 1:
+            for f, what, unit in (("jerk_rms_mps3", "jerk RMS", "m/s³"),
+                                  ("turn_rate_rms_radps", "turn-rate RMS", "rad/s")):
+                val = {r["planner"]: _mean(r, f) for r in mine}
+                fin = {k: v for k, v in val.items() if math.isfinite(v)}
+                claims.append({"scenario": sc, "claim": f"UAVF smoothest: lowest {what} of all "
+                               "planners", "holds": bool(fin) and min(fin, key=fin.get) == "uavf",
+                               "detail": ", ".join(f"{_label(k)} {v:.3g} {unit}"
+                                                   for k, v in val.items())})
     return claims
 
 
@@ -283,6 +300,8 @@ def render_markdown(rows: Sequence[dict[str, Any]], meta: Mapping[str, Any] | No
         out += [f"## {sc}", "", *_seed_table(sc, mine)]
         if sc in imp:
             out += ["", _improvement_line(sc, imp[sc])]
+        if sc in SENSITIVITY_NOTE:
+            out += ["", SENSITIVITY_NOTE[sc]]
         out += ["", *_extended_table(sc, mine), ""]
     out += _ukf_table(rows)
     claims = check_claims(rows)
