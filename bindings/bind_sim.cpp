@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "bind_cast.hpp"
 #include "uvswarm/sim_config.hpp"
 #include "uvswarm/simulator.hpp"
 #include "uvswarm/spatial_index.hpp"
@@ -36,7 +37,8 @@ class Section {
     try {
       out = d_[key].cast<T>();
     } catch (const py::cast_error&) {
-      throw std::invalid_argument(name_ + "." + key + ": wrong type");
+      throw std::invalid_argument(name_ + "." + key + " = " + std::string(py::repr(d_[key])) +
+                                  ": wrong type (allowed: " + uvswarm_py::type_label<T>() + ")");
     }
   }
   void get_vec2(const char* key, Vec2& out) {

@@ -11,11 +11,13 @@
 #include <sstream>
 #include <string>
 
+#include "bind_cast.hpp"
 #include "uvswarm/ca_model.hpp"
 #include "uvswarm/track_manager.hpp"
 
 namespace py = pybind11;
 using namespace uvswarm;
+using uvswarm_py::cast_arg;
 
 namespace {
 
@@ -91,7 +93,7 @@ py::tuple run_filter(CaUkf<D>& f, const DArray& z, const DArray& R, const std::s
   DArray obs;
   if (needs_obs) {
     if (observers_o.is_none()) throw std::invalid_argument("observers (K, D) required for '" + kind_s + "'");
-    obs = observers_o.cast<DArray>();
+    obs = cast_arg<DArray>(observers_o, "observers");
     if (obs.ndim() != 2 || obs.shape(0) != K || obs.shape(1) != D)
       throw std::invalid_argument("observers must have shape (K, " + std::to_string(D) +
                                   "), got " + shape_str(obs));
@@ -169,7 +171,7 @@ void bind_ca_ukf(py::module_& m, const char* name) {
              f.set_state(to_fixed<N, 1>(x, "x"), to_fixed<N, N>(P, "P"));
            },
            py::arg("x"), py::arg("P"))
-      .def("predict", [](F& f, py::object dt) { dt.is_none() ? f.predict() : f.predict(dt.cast<double>()); },
+      .def("predict", [](F& f, py::object dt) { dt.is_none() ? f.predict() : f.predict(cast_arg<double>(dt, "dt")); },
            py::arg("dt") = py::none(), "Predict by dt [s] (default: the constructor's dt).")
       .def("update_position",
            [](F& f, const DArray& z, const DArray& R) {
@@ -229,7 +231,7 @@ void bind_tracks(py::module_& m) {
   py::class_<RB>(m, "RangeBearingMeasurement", "UV range + world-frame bearing from an observer.")
       .def(py::init([](int id, double t_s, double range_m, double range_sigma_m,
                        double bearing_rad, double bearing_sigma_rad, const py::object& obs) {
-             const Vec2 o = obs.is_none() ? Vec2::Zero() : to_vec2(obs.cast<DArray>(), "observer_p_m");
+             const Vec2 o = obs.is_none() ? Vec2::Zero() : to_vec2(cast_arg<DArray>(obs, "observer_p_m"), "observer_p_m");
              return RB{id, t_s, range_m, range_sigma_m, bearing_rad, bearing_sigma_rad, o};
            }),
            py::arg("id") = -1, py::arg("t_s") = 0.0, py::arg("range_m") = 0.0,

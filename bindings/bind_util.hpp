@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bind_cast.hpp"
 #include "uvswarm/types.hpp"
 
 namespace uvswarm_py {

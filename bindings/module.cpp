@@ -3,6 +3,8 @@
 /// pybind11 maps std::invalid_argument and std::domain_error to ValueError.
 #include <pybind11/pybind11.h>
 
+#include <string>
+
 namespace py = pybind11;
 
 void bind_common(py::module_& m);
@@ -18,6 +20,17 @@ PYBIND11_MODULE(_core, m) {
 #ifdef UVSWARM_VERSION
   m.attr("__version__") = UVSWARM_VERSION;
 #endif
+  // Any pybind11 cast failure left in a binding (a wrong-typed argument converted inside a
+  // lambda) becomes a TypeError with pybind11's text, instead of its default RuntimeError.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const py::cast_error& e) {
+      PyErr_SetString(PyExc_TypeError, (std::string("argument of the wrong type: ") + e.what() +
+                                        " (see the function's signature in help())")
+                                           .c_str());
+    }
+  });
   bind_common(m);
   bind_channel(m);
   bind_fence(m);

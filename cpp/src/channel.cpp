@@ -14,13 +14,29 @@ namespace {
 
 constexpr double kPlanck_Js = 6.62607015e-34;
 constexpr double kLight_mps = 299792458.0;
+/// ln of the smallest / largest range the numeric inverse reports [ln m]: 1e-300 m .. 1e300 m
+/// (outside, r = e^u under- or overflows a double; no physical UV link is near either end).
+constexpr double kLnRmin_m = -690.7755278982137;
+constexpr double kLnRmax_m = 690.7755278982137;
+constexpr double kMinK_per_m = 1e-12;
+constexpr double kMaxK_per_m = 10.0;
+
+/// An extinction coefficient is 0 (absent) or in [kMinK_per_m, kMaxK_per_m]: below 1e-12 /m
+/// the term changes no range below 1e9 m, and a denormal one (1e-308) made α/B overflow to inf
+/// in the Lambert-W inverse; above 10 /m (visibility < 0.4 m) no UV link exists.
+void check_extinction(const char* field, double k_per_m) {
+  if (k_per_m == 0.0) return;
+  UVSWARM_CHECK(std::isfinite(k_per_m) && k_per_m >= kMinK_per_m && k_per_m <= kMaxK_per_m,
+                field << " = " << k_per_m << " (allowed: 0 or [" << kMinK_per_m << ", "
+                      << kMaxK_per_m << "] per m)");
+}
 
 }  // namespace
 
 void Atmosphere::validate() const {
-  check_nonnegative("Ka_per_m", Ka_per_m);
-  check_nonnegative("Kr_per_m", Kr_per_m);
-  check_nonnegative("Km_per_m", Km_per_m);
+  check_extinction("Ka_per_m", Ka_per_m);
+  check_extinction("Kr_per_m", Kr_per_m);
+  check_extinction("Km_per_m", Km_per_m);
   check_range("gamma", gamma, 0.0, 1.0);
   check_range("g", g, -1.0, 1.0, true, true);
   check_range("f", f, 0.0, 1.0);
@@ -68,11 +84,15 @@ double phase_function(const Atmosphere& atm, double theta_s_rad) {
 
 double ChannelParams::amplitude_A() const {
   if (model == ChannelModel::LOS) return Pt_W * Ar_m2 * std::cos(psi_rad) / (4.0 * kPi);
+  // Narrow-beam single scatter (docs/algorithm.md §2): irradiance Pt·e^{−Ke r1}/(Ωt r1²) on
+  // the common volume V ≈ Ωt r1²·r2 φr/sinθs, scattered Ks·P(θs)·V per sr, collected Ar/r2²,
+  // r2 = r·sinθt/sinθs. Xu et al. (2008)'s printed prefactor φt²·sinθs/(32π³(1−cos(φt/2)))
+  // is ≈ sinθs/(4π³) of this (143× below a direct numerical integral at the defaults:
+  // tests/test_bad_inputs_nlos.py), so it is not used.
   const NlosGeometry& q = nlos;
   const double ts = q.theta_t_rad + q.theta_r_rad;
-  return Pt_W * Ar_m2 * atmosphere.Ks_per_m() * phase_function(atmosphere, ts) * q.phi_r_rad *
-         q.phi_t_rad * q.phi_t_rad * std::sin(ts) /
-         (32.0 * kPi * kPi * kPi * std::sin(q.theta_t_rad) * (1.0 - std::cos(q.phi_t_rad / 2.0)));
+  return Pt_W * Ar_m2 * atmosphere.Ks_per_m() * phase_function(atmosphere, ts) * q.phi_r_rad /
+         std::sin(q.theta_t_rad);
 }
 
 double ChannelParams::decay_B_per_m() const {
@@ -104,17 +124,24 @@ double range_from_power_numeric_m(double A, double B_per_m, double alpha, double
   check_nonnegative("B_per_m", B_per_m);
   check_positive("alpha", alpha);
   check_positive("Pr_W", Pr_W);
-  // Solve h(u) = α·u + B·e^u − L = 0 with u = ln r, L = ln(A/Pr); h' = α + B e^u > 0, h convex:
-  // Newton from a point with h >= 0 decreases monotonically to the root; bisection guards it.
+  // Solve h(u) = α·u + B·e^u − L = 0 with u = ln r, L = ln(A/Pr); h' = α + B e^u > 0, so the
+  // root is unique. A double r = e^u exists only for u in [kLnRmin, kLnRmax]: bracket there
+  // (a fixed, finite interval, so the loop below is bounded: no unbounded bracket search,
+  // which used to spin forever when α·u lost the +1 steps to rounding, e.g. α = 1e-20).
   const double L = std::log(A) - std::log(Pr_W);
   auto h = [&](double u) { return alpha * u + B_per_m * std::exp(u) - L; };
-  // Bracket [lo, hi] with h(lo) < 0 <= h(hi); e^u must stay finite, so cap hi by ln(L/B).
-  double hi = L / alpha;
-  if (B_per_m > 0.0 && L > 0.0) hi = std::min(hi, std::log(L / B_per_m) + 1.0);
-  while (h(hi) < 0.0) hi += 1.0;
-  double lo = hi - 1.0;
-  while (h(lo) >= 0.0) lo -= 2.0 * (hi - lo);
-  double u = hi;
+  double lo = kLnRmin_m, hi = kLnRmax_m;
+  UVSWARM_CHECK_DOMAIN(h(lo) < 0.0, "range_from_power_numeric: A = " << A << ", B_per_m = "
+                           << B_per_m << ", alpha = " << alpha << ", Pr_W = " << Pr_W
+                           << " give a range below " << std::exp(kLnRmin_m)
+                           << " m (not representable: Pr_W must be well below A)");
+  UVSWARM_CHECK_DOMAIN(h(hi) >= 0.0, "range_from_power_numeric: A = " << A << ", B_per_m = "
+                           << B_per_m << ", alpha = " << alpha << ", Pr_W = " << Pr_W
+                           << " give a range above " << std::exp(kLnRmax_m)
+                           << " m (not representable)");
+  double u = B_per_m > 0.0 ? std::min(hi, std::max(lo, std::log(std::max(L, 1.0) / B_per_m)))
+                           : std::min(hi, std::max(lo, L / alpha));
+  // Safeguarded Newton: at most ~60 bisections halve [lo, hi] to 1e-15, so 200 always ends.
   for (int it = 0; it < 200; ++it) {
     const double eu = std::exp(u);
     const double hu = alpha * u + B_per_m * eu - L;
@@ -128,6 +155,26 @@ double range_from_power_numeric_m(double A, double B_per_m, double alpha, double
   return std::exp(u);
 }
 
+namespace {
+/// The inverse's result must be a usable range; never hand back inf, 0 or NaN silently.
+double checked_range_m(double r_m, double A, double B, double alpha, double Pr_W) {
+  UVSWARM_CHECK_DOMAIN(std::isfinite(r_m) && r_m > 0.0,
+                       "range_from_power: Pr_W = " << Pr_W << " with A = " << A << ", B = " << B
+                           << " per m, alpha = " << alpha << " gives r = " << r_m
+                           << " m (not a representable range)");
+  return r_m;
+}
+
+double lambert_range_m(double A, double B, double alpha, double c0, double logA, double Pr_W) {
+  if (B <= 0.0) return checked_range_m(std::pow(A / Pr_W, 1.0 / alpha), A, B, alpha, Pr_W);
+  // r = (α/B)·W0((B/α)·(A/Pr)^{1/α}), computed in logs to avoid overflow of A/Pr.
+  const double log_arg = c0 + (logA - std::log(Pr_W)) / alpha;
+  if (log_arg > 700.0) return range_from_power_numeric_m(A, B, alpha, Pr_W);
+  return checked_range_m((alpha / B) * boost::math::lambert_w0(std::exp(log_arg)), A, B, alpha,
+                         Pr_W);
+}
+}  // namespace
+
 double range_from_power_m(const ChannelParams& ch, double Pr_W) {
   if (!(std::isfinite(Pr_W) && Pr_W > 0.0)) {
     std::ostringstream os;
@@ -135,11 +182,7 @@ double range_from_power_m(const ChannelParams& ch, double Pr_W) {
     throw std::invalid_argument(os.str());
   }
   const double A = ch.amplitude_A(), B = ch.decay_B_per_m(), alpha = ch.exponent_alpha();
-  if (B <= 0.0) return std::pow(A / Pr_W, 1.0 / alpha);  // Ke = 0: pure spreading loss
-  // r = (α/B)·W0((B/α)·(A/Pr)^{1/α}), computed in logs to avoid overflow of A/Pr.
-  const double log_arg = std::log(B / alpha) + (std::log(A) - std::log(Pr_W)) / alpha;
-  if (log_arg > 700.0) return range_from_power_numeric_m(A, B, alpha, Pr_W);
-  return (alpha / B) * boost::math::lambert_w0(std::exp(log_arg));
+  return lambert_range_m(A, B, alpha, std::log(B / alpha), std::log(A), Pr_W);
 }
 
 void range_from_power_m(const ChannelParams& ch, const double* Pr_W, double* r_m, std::size_t n) {
@@ -147,13 +190,8 @@ void range_from_power_m(const ChannelParams& ch, const double* Pr_W, double* r_m
   const double logA = std::log(A), c0 = std::log(B / alpha);
   for (std::size_t i = 0; i < n; ++i) {
     const double p = Pr_W[i];
-    if (!(std::isfinite(p) && p > 0.0) || B <= 0.0) {
-      r_m[i] = range_from_power_m(ch, p);  // throws with the message, or the B = 0 branch
-      continue;
-    }
-    const double log_arg = c0 + (logA - std::log(p)) / alpha;
-    r_m[i] = log_arg > 700.0 ? range_from_power_numeric_m(A, B, alpha, p)
-                             : (alpha / B) * boost::math::lambert_w0(std::exp(log_arg));
+    r_m[i] = std::isfinite(p) && p > 0.0 ? lambert_range_m(A, B, alpha, c0, logA, p)
+                                         : range_from_power_m(ch, p);  // throws the message
   }
 }
 
@@ -221,7 +259,13 @@ double pt_for_detection_range_W(const ChannelParams& ch, double R_m) {
   c.Pt_W = 1.0;
   c.validate();
   const double Pr_thr = c.threshold_counts * c.photon_energy_J() / (c.T_int_s * c.eta);
-  return Pr_thr / received_power_W(c, R_m);
+  const double Pt_W = Pr_thr / received_power_W(c, R_m);
+  // A huge R (1e308) underflows Pr to 0 and a tiny one (1e-300) overflows it: Pt would be
+  // inf or 0, which ChannelParams::validate later reports without naming R.
+  UVSWARM_CHECK(std::isfinite(Pt_W) && Pt_W > 0.0 && Pt_W < 1e30,
+                "R_m = " << R_m << " needs a transmit power Pt_W = " << Pt_W
+                         << " W (allowed: a detection range whose Pt_W is finite, > 0 and < 1e30)");
+  return Pt_W;
 }
 
 ChannelSet ChannelSet::defaults() {

@@ -9,9 +9,11 @@
 namespace uvswarm {
 
 void ZoneRadii::validate() const {
-  check_positive("R1_m", R1_m);
-  check_positive("R2_m", R2_m);
-  check_positive("R3_m", R3_m);
+  // Physical bounds: a UV fence zone below 1 cm is inside the drone's own body and one beyond
+  // 10 km is beyond any solar-blind UV link (R3 = 1e308 made the calibrated Pt_W infinite).
+  check_range("R1_m", R1_m, 0.01, 1e4);
+  check_range("R2_m", R2_m, 0.01, 1e4);
+  check_range("R3_m", R3_m, 0.01, 1e4);
   UVSWARM_CHECK(R1_m < R2_m, "R1_m = " << R1_m << " must be < R2_m = " << R2_m
                                        << " (allowed: 0 < R1 < R2 < R3)");
   UVSWARM_CHECK(R2_m < R3_m, "R2_m = " << R2_m << " must be < R3_m = " << R3_m

@@ -9,13 +9,15 @@
 namespace uvswarm {
 
 void KinematicLimits::validate() const {
-  check_nonnegative("v_min_mps", v_min_mps);
-  check_positive("v_max_mps", v_max_mps);
+  // Physical upper bounds (a multirotor or fixed-wing drone, with a wide margin): v_max_mps =
+  // 1e100 used to pass and freeze every drone (arcs of 1e100 m), so each limit is bounded.
+  check_range("v_min_mps", v_min_mps, 0.0, kMaxSpeed_mps);
+  check_range("v_max_mps", v_max_mps, 0.0, kMaxSpeed_mps, true, false);
   UVSWARM_CHECK(v_min_mps <= v_max_mps, "v_min_mps = " << v_min_mps << " must be <= v_max_mps = "
                                                        << v_max_mps);
-  check_range("a_min_mps2", a_min_mps2, -HUGE_VAL, 0.0, true, true);
-  check_range("a_max_mps2", a_max_mps2, 0.0, HUGE_VAL, true, true);
-  check_positive("omega_max_radps", omega_max_radps);
+  check_range("a_min_mps2", a_min_mps2, -kMaxAccel_mps2, 0.0, false, true);
+  check_range("a_max_mps2", a_max_mps2, 0.0, kMaxAccel_mps2, true, false);
+  check_range("omega_max_radps", omega_max_radps, 0.0, kMaxTurnRate_radps, true, false);
 }
 
 DroneState arc_step(const DroneState& s, double v_mps, double omega_radps, double dt_s) {
@@ -48,7 +50,7 @@ void saturate_command(const KinematicLimits& lim, double v_now_mps, double dt_s,
   check_finite("v_cmd_mps", v_cmd_mps);
   check_finite("omega_cmd_radps", omega_cmd_radps);
   check_positive("dt_s", dt_s);
-  check_finite("v_now_mps", v_now_mps);
+  check_range("v_now_mps", v_now_mps, 0.0, kMaxSpeed_mps);  // a speed, physically bounded
   lim.validate();
   const double v_lo = std::max(lim.v_min_mps, v_now_mps + lim.a_min_mps2 * dt_s);
   const double v_hi = std::min(lim.v_max_mps, v_now_mps + lim.a_max_mps2 * dt_s);

@@ -91,11 +91,13 @@ void validate_plan_input(const PlanInput& in) {
   check_range("dt_s", in.dt_s, 0.0, 10.0, true, false);
   check_vec("self.p_m", in.self.p_m);
   check_finite("self.heading_rad", in.self.heading_rad);
-  check_finite("self.v_mps", in.self.v_mps);
   check_finite("self.omega_radps", in.self.omega_radps);
   check_positive("radius_m", in.radius_m);
   check_vec("goal_m", in.goal_m);
   in.limits.validate();
+  // The current speed of a drone obeying in.limits: a negative one or 1e308 used to pass and
+  // come back as a commanded v = 1e308 (saturate_command moves toward the band from there).
+  check_range("self.v_mps", in.self.v_mps, 0.0, in.limits.v_max_mps * (1.0 + 1e-9) + 1e-12);
   if (in.neighbours) {
     for (const NeighbourTrack& n : *in.neighbours) {
       check_vec("neighbour.p_m", n.p_m);

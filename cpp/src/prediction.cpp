@@ -38,7 +38,9 @@ void check_finite_vec(const char* field, const Vec2& v) {
                                      << ") (allowed: finite values)");
 }
 
-std::size_t sample_count(double horizon_s, double dt_s) {
+}  // namespace
+
+std::size_t prediction_sample_count(double horizon_s, double dt_s) {
   check_positive("dt_s", dt_s);
   check_nonnegative("horizon_s", horizon_s);
   const double n = std::floor(horizon_s / dt_s + 1e-9) + 1.0;
@@ -46,7 +48,6 @@ std::size_t sample_count(double horizon_s, double dt_s) {
                                       << n << " samples (allowed: at most " << kMaxSamples << ")");
   return static_cast<std::size_t>(n);
 }
-}  // namespace
 
 PredictedTrajectory extrapolate_constant_acceleration(const Vec2& p_m, const Vec2& v_mps,
                                                       const Vec2& a_mps2, double t0_s,
@@ -58,7 +59,7 @@ PredictedTrajectory extrapolate_constant_acceleration(const Vec2& p_m, const Vec
   PredictedTrajectory out;
   out.t0_s = t0_s;
   out.dt_s = dt_s;
-  const std::size_t n = sample_count(horizon_s, dt_s);
+  const std::size_t n = prediction_sample_count(horizon_s, dt_s);
   out.mean_m.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double t = dt_s * double(k);
@@ -78,7 +79,7 @@ PredictedTrajectory extrapolate_arc(const Vec2& p_m, double heading_rad, double 
   PredictedTrajectory out;
   out.t0_s = t0_s;
   out.dt_s = dt_s;
-  const std::size_t n = sample_count(horizon_s, dt_s);
+  const std::size_t n = prediction_sample_count(horizon_s, dt_s);
   out.mean_m.reserve(n);
   DroneState s;
   s.p_m = p_m;

@@ -12,6 +12,10 @@
 namespace uvswarm {
 namespace {
 
+constexpr double kMaxCoord_m = 1e7;         ///< |coordinate| bound [m] (10,000 km)
+constexpr double kMaxSteps = 1e6;           ///< simulation steps per run
+constexpr double kMaxDroneSteps = 2e7;      ///< steps × drones per run
+
 std::string field(const char* base, std::size_t k, const char* name) {
   std::ostringstream os;
   os << base << "[" << k << "]." << name;
@@ -19,8 +23,10 @@ std::string field(const char* base, std::size_t k, const char* name) {
 }
 
 void check_point(const std::string& name, const Vec2& p) {
-  check_finite((name + ".x").c_str(), p.x());
-  check_finite((name + ".y").c_str(), p.y());
+  // |x|, |y| <= kMaxCoord_m: at 1e15 m a double's spacing is 0.1 m and the trackers' covariances
+  // lose positive definiteness ("P0 must be positive definite").
+  check_range((name + ".x").c_str(), p.x(), -kMaxCoord_m, kMaxCoord_m);
+  check_range((name + ".y").c_str(), p.y(), -kMaxCoord_m, kMaxCoord_m);
 }
 
 /// Re-throws an invalid_argument from a sub-struct's validate() with the field prefix.
@@ -54,6 +60,20 @@ void validate_drones(const std::vector<DroneConfig>& drones, const KinematicLimi
   }
 }
 
+/// steps = t_max/dt and steps × drones are bounded (dt = 1e-6 s used to be accepted and the run
+/// never ended; the recorded result alone needs ~60 bytes per drone-step).
+void check_step_budget(double t_max_s, double dt_s, std::size_t n_drones) {
+  const double steps = t_max_s / dt_s;
+  UVSWARM_CHECK(steps <= kMaxSteps, "t_max_s / dt_s = " << t_max_s << " / " << dt_s << " = "
+                                        << steps << " steps (allowed: at most " << kMaxSteps
+                                        << "; raise dt_s or lower t_max_s)");
+  const double work = steps * double(n_drones);
+  UVSWARM_CHECK(work <= kMaxDroneSteps,
+                "t_max_s / dt_s x drones = " << steps << " x " << n_drones << " = " << work
+                    << " drone-steps (allowed: at most " << kMaxDroneSteps
+                    << "; raise dt_s, lower t_max_s or split the swarm)");
+}
+
 }  // namespace
 
 int SimConfig::steps_for(double h_s) const { return static_cast<int>(std::lround(h_s / dt_s)); }
@@ -66,6 +86,7 @@ void SimConfig::validate() const {
   check_positive("goal_radius_m", goal_radius_m);
   check_nonnegative("safety_margin_m", safety_margin_m);
   check_range("horizon_s", horizon_s, dt_s, 1e4);
+  check_step_budget(t_max_s, dt_s, drones.size());
   UVSWARM_CHECK(std::abs(horizon_s / dt_s - std::round(horizon_s / dt_s)) < 1e-6,
                 "horizon_s = " << horizon_s << " must be a multiple of dt_s = " << dt_s);
   with_prefix("zones", [&] { zones.validate(); });

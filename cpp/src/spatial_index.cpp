@@ -12,7 +12,13 @@ namespace uvswarm {
 SpatialGrid::SpatialGrid(double cell_m) : cell_m_(cell_m) { check_positive("cell_m", cell_m); }
 
 std::int64_t SpatialGrid::cell_coord(double x_m) const {
-  return static_cast<std::int64_t>(std::floor(x_m / cell_m_));
+  // Clamp before the cast: floor(1e300 / cell) does not fit an int64 (undefined behaviour,
+  // and then cx ± 1 overflowed, so a query missed the point itself). Clamping is monotone,
+  // so two points at most one cell apart stay at most one cell apart and no neighbour is lost;
+  // ±2^53 leaves room for the ±1 of the 3x3 visit.
+  constexpr double kMaxCell = 9007199254740992.0;  // 2^53
+  const double c = std::floor(x_m / cell_m_);
+  return static_cast<std::int64_t>(std::clamp(c, -kMaxCell, kMaxCell));
 }
 
 std::uint64_t SpatialGrid::slot_of(std::int64_t cx, std::int64_t cy) const {
@@ -66,6 +72,8 @@ void SpatialGrid::build(const std::vector<Vec2>& p_m, const std::vector<std::uin
 void SpatialGrid::query(const Vec2& q_m, double radius_m, std::vector<int>& out,
                         int exclude) const {
   check_range("radius_m", radius_m, 0.0, cell_m_);
+  check_finite("q_m.x", q_m.x());
+  check_finite("q_m.y", q_m.y());
   out.clear();
   if (sorted_.empty()) return;
   const std::int64_t qx = cell_coord(q_m.x()), qy = cell_coord(q_m.y());

@@ -1,9 +1,9 @@
 /// @file sweep_fcl.cpp
 /// @brief FCL backend of the sweep checks (docs/algorithm.md §5, "Sweep checks and global
 /// path"): the 2D world lifted to the z = 0 plane, bodies as fcl::Sphere, polygons as extruded
-/// fcl::Convex prisms, continuous collision by conservative advancement per segment
-/// (BUILD-NOTES trap 5: the default CCDC_NAIVE solver samples coarsely; ray shooting and the
-/// polynomial solver miss shape contacts).
+/// fcl::Convex prisms, continuous collision by conservative advancement per segment on FCL's
+/// distance query (FCL's own continuousCollide was late or missed axis-aligned crossings; its
+/// CCDC_NAIVE solver samples coarsely; ray shooting and the polynomial solver miss shapes).
 #include "sweep_fcl.hpp"
 
 #include <algorithm>
@@ -13,8 +13,6 @@
 
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/sphere.h>
-#include <fcl/math/motion/translation_motion.h>
-#include <fcl/narrowphase/continuous_collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include "sweep_geometry.hpp"
@@ -34,24 +32,38 @@ fcl::Transform3d at(const Vec2& p) {
   return tf;
 }
 
-fcl::ContinuousCollisionRequestd ca_request() {
-  fcl::ContinuousCollisionRequestd req;
-  req.ccd_motion_type = fcl::CCDM_TRANS;
-  req.ccd_solver_type = fcl::CCDC_CONSERVATIVE_ADVANCEMENT;
-  // FCL 0.7: with the libccd GJK solver, conservative advancement of a sphere against an
-  // fcl::Convex never reports contact (the motion bound degenerates); FCL's own GJK works.
-  req.gjk_solver_type = fcl::GST_INDEP;
-  return req;
-}
+/// Contact tolerance of the conservative advancement [m]: a gap at or below it is contact
+/// (1 µm, far below any body radius; FCL's GJK distance is accurate to well within it).
+constexpr double kCaTol_m = 1e-6;
+/// Iteration cap of one segment's advancement; reached only by passes grazing within a few
+/// µm, which are then reported as contact (conservative: never late, never a miss).
+constexpr int kCaMaxIter = 20000;
 
 /// Contact fraction of two shapes moving by translation over one segment, or kNoContact.
+///
+/// Conservative advancement (Mirtich 1996) on FCL's distance query: for translating rigid
+/// shapes the distance is 1-Lipschitz in the relative displacement, so it shrinks at most at
+/// |Δa − Δb| per unit τ and advancing by d / |Δa − Δb| never passes the first contact.
+/// FCL's own fcl::continuousCollide (CCDM_TRANS + CCDC_CONSERVATIVE_ADVANCEMENT) is not used:
+/// it was late or reported no contact in 150 of 551 axis-aligned perpendicular crossings
+/// (e.g. (100,100)->(110,100) against (105,95)->(105,105), radii 0.5: 0.4293 exact, none).
 double ca_fraction(const fcl::CollisionGeometryd& g1, const Vec2& a0, const Vec2& a1,
                    const fcl::CollisionGeometryd& g2, const Vec2& b0, const Vec2& b1) {
-  const fcl::TranslationMotion<double> m1(at(a0), at(a1));
-  const fcl::TranslationMotion<double> m2(at(b0), at(b1));
-  fcl::ContinuousCollisionResultd res;
-  fcl::continuousCollide(&g1, &m1, &g2, &m2, ca_request(), res);
-  return res.is_collide ? std::clamp(res.time_of_contact, 0.0, 1.0) : kNoContact;
+  const Vec2 da = a1 - a0, db = b1 - b0;
+  const double v_rel = (da - db).norm();
+  fcl::DistanceRequestd req;
+  req.gjk_solver_type = fcl::GST_INDEP;  // libccd's GJK degenerates on fcl::Convex (BUILD-NOTES)
+  double tau = 0.0;
+  for (int it = 0; it < kCaMaxIter; ++it) {
+    fcl::DistanceResultd res;
+    fcl::distance(&g1, at(a0 + tau * da), &g2, at(b0 + tau * db), req, res);
+    const double d = res.min_distance;  // <= 0 (or -1) when touching or penetrating
+    if (d <= kCaTol_m) return tau;
+    if (!(v_rel > 0.0)) return kNoContact;  // no relative motion: the gap stays d
+    tau += (d - 0.5 * kCaTol_m) / v_rel;
+    if (tau > 1.0) return kNoContact;
+  }
+  return tau;
 }
 
 double signed_area2(const std::vector<Vec2>& v) {

@@ -240,10 +240,8 @@ TrackEstimate TrackManager::estimate(int id, double t_s) const {
 
 PredictedTrajectory TrackManager::predict_trajectory(int id, double t_s, double horizon_s,
                                                      double dt_s) const {
-  check_nonnegative("horizon_s", horizon_s);
-  check_positive("dt_s", dt_s);
+  const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // capped: no bad_alloc
   TrackEstimate e = estimate(id, t_s);
-  const std::size_t n = std::size_t(std::floor(horizon_s / dt_s + 1e-9)) + 1;
   PredictedTrajectory tr;
   tr.t0_s = t_s;
   tr.dt_s = dt_s;

@@ -52,8 +52,13 @@ def _cmd_run(a: argparse.Namespace) -> int:
     sc = resolve_scenario(a.scenario)
     _planner(a.planner)
     plots = _plots()
-    from .simulate import simulate
+    from . import _core
+    from .simulate import scenario_config, simulate
 
+    try:  # anything the C++ config check rejects is the user's input, not an internal error
+        _core.validate_sim_config(scenario_config(sc, a.planner, a.seed, a.threads))
+    except ValueError as exc:
+        raise UserError(f"{a.scenario}: {exc}") from None
     res = simulate(sc, planner=a.planner, seed=a.seed, threads=a.threads)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -8,11 +8,14 @@ module's format (arrays + the scenario as TOML + events as JSON). :func:`load_np
 from __future__ import annotations
 
 import json
+import zipfile
+import zlib
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from .scenario_check import ScenarioError
 from .scenario_io import dumps_scenario, loads_scenario
 
 ARRAY_FIELDS = ("t_s", "p_m", "heading_rad", "v_mps", "omega_radps", "threat", "status",
@@ -38,13 +41,29 @@ def save_npz(result: Any, path: str | Path) -> Path:
     return out
 
 
+#: What reading a damaged .npz raises (a truncated zip: BadZipFile, EOFError, zlib.error).
+_READ_ERRORS = (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error)
+
+
 def load_npz(path: str | Path) -> Any:
     """Reads a file written by :func:`save_npz` back into a Result.
 
     Raises:
-        ValueError: the file is not a uvswarm result (missing fields or wrong version).
+        ValueError: the file is not a uvswarm result (missing fields or wrong version), or it
+            is damaged (e.g. truncated).
     """
-    p = Path(path)
+    try:
+        return _load_npz(Path(path))
+    except ScenarioError:
+        raise
+    except _READ_ERRORS as exc:
+        if isinstance(exc, ValueError) and str(exc).startswith(str(Path(path))):
+            raise
+        raise ValueError(f"{path}: not a readable uvswarm result, damaged or truncated "
+                         f"({type(exc).__name__}: {exc})") from None
+
+
+def _load_npz(p: Path) -> Any:
     try:
         z = np.load(p, allow_pickle=False)
     except (OSError, ValueError) as exc:

@@ -10,9 +10,21 @@ import math
 from collections.abc import Sequence
 from typing import Callable, Optional
 
+from .geometry_check import first_disc_overlap, first_edge_crossing
 from .scenario import PolygonSpec, Scenario
 
 Locate = Optional[Callable[[str], Optional[int]]]
+
+#: Physical bounds, mirrored from the C++ core (kinematics.hpp, fence.cpp, sim_config.cpp) so a
+#: scenario file is rejected with its key path and line before reaching it.
+MAX_COORD_M = 1e7  # |x|, |y| of any point (10,000 km; at 1e15 m covariances break down)
+MAX_SPEED_MPS = 1000.0
+MAX_ACCEL_MPS2 = 1000.0
+MAX_TURN_RATE_RADPS = 100.0
+ZONE_RANGE_M = (0.01, 1e4)  # R1, R2, R3 (a fence zone inside the body .. beyond any UV link)
+MAX_DRONE_ID = 2**31 - 1  # drone ids are C++ ints
+MAX_STEPS = 1e6  # t_max_s / dt_s
+MAX_DRONE_STEPS = 2e7  # t_max_s / dt_s × drones (≈ 60 bytes of recorded result each)
 
 #: Planner names used when the C++ core cannot be asked (``_core.planner_names``).
 FALLBACK_PLANNERS: tuple[str, ...] = ("uavf", "vfh_plus", "vfh_star")
@@ -63,7 +75,9 @@ class _Checker:
     def point(self, p: Sequence[float], key: str) -> tuple[float, float]:
         if len(p) != 2:
             raise self.fail(key, f"must be a point [x, y] (got {len(p)} values)")
-        return (self.finite(p[0], f"{key}[0]"), self.finite(p[1], f"{key}[1]"))
+        for i in (0, 1):
+            self.range(p[i], f"{key}[{i}]", -MAX_COORD_M, MAX_COORD_M, unit=" m")
+        return (float(p[0]), float(p[1]))
 
 
 def _check_settings(c: _Checker, sc: Scenario) -> None:
@@ -74,25 +88,47 @@ def _check_settings(c: _Checker, sc: Scenario) -> None:
     c.range(sc.goal_radius_m, "goal_radius_m", 0.0, lo_open=True, unit=" m")
     c.range(sc.safety_margin_m, "safety_margin_m", 0.0, unit=" m")
     c.range(sc.horizon_s, "horizon_s", sc.dt_s, 60.0, unit=" s (at least dt_s)")
+    _check_step_budget(c, sc)
     f = sc.fence
-    c.range(f.R1_m, "fence.R1_m", 0.0, lo_open=True, unit=" m")
-    c.range(f.R2_m, "fence.R2_m", f.R1_m, lo_open=True, unit=" m (R1 < R2 < R3)")
-    c.range(f.R3_m, "fence.R3_m", f.R2_m, lo_open=True, unit=" m (R1 < R2 < R3)")
+    z_lo, z_hi = ZONE_RANGE_M
+    c.range(f.R1_m, "fence.R1_m", z_lo, z_hi, unit=" m")
+    c.range(f.R2_m, "fence.R2_m", f.R1_m, z_hi, lo_open=True, unit=" m (R1 < R2 < R3)")
+    c.range(f.R3_m, "fence.R3_m", f.R2_m, z_hi, lo_open=True, unit=" m (R1 < R2 < R3)")
     lim = sc.limits
-    c.range(lim.v_min_mps, "limits.v_min_mps", 0.0, unit=" m/s")
-    c.range(lim.v_max_mps, "limits.v_max_mps", lim.v_min_mps, lo_open=True,
+    c.range(lim.v_min_mps, "limits.v_min_mps", 0.0, MAX_SPEED_MPS, unit=" m/s")
+    c.range(lim.v_max_mps, "limits.v_max_mps", lim.v_min_mps, MAX_SPEED_MPS, lo_open=True,
             unit=" m/s (above v_min_mps)")
-    c.range(lim.a_min_mps2, "limits.a_min_mps2", -math.inf, 0.0, hi_open=True, unit=" m/s²")
-    c.range(lim.a_max_mps2, "limits.a_max_mps2", 0.0, lo_open=True, unit=" m/s²")
-    c.range(lim.omega_max_radps, "limits.omega_max_radps", 0.0, lo_open=True, unit=" rad/s")
+    c.range(lim.a_min_mps2, "limits.a_min_mps2", -MAX_ACCEL_MPS2, 0.0, hi_open=True,
+            unit=" m/s²")
+    c.range(lim.a_max_mps2, "limits.a_max_mps2", 0.0, MAX_ACCEL_MPS2, lo_open=True, unit=" m/s²")
+    c.range(lim.omega_max_radps, "limits.omega_max_radps", 0.0, MAX_TURN_RATE_RADPS,
+            lo_open=True, unit=" rad/s")
     c.range(sc.comms.latency_s, "comms.latency_s", 0.0, unit=" s")
     c.range(sc.comms.loss_prob, "comms.loss_prob", 0.0, 1.0, hi_open=True)
     if sc.bounds_m is not None:
         if len(sc.bounds_m) != 4:
             raise c.fail("bounds_m", "must be [xmin, ymin, xmax, ymax]")
-        x0, y0, x1, y1 = (c.finite(b, f"bounds_m[{i}]") for i, b in enumerate(sc.bounds_m))
+        for i, b in enumerate(sc.bounds_m):
+            c.range(b, f"bounds_m[{i}]", -MAX_COORD_M, MAX_COORD_M, unit=" m")
+        x0, y0, x1, y1 = (float(b) for b in sc.bounds_m)
         if not (x0 < x1 and y0 < y1):
             raise c.fail("bounds_m", f"needs xmin < xmax and ymin < ymax (got {sc.bounds_m})")
+
+
+def _check_step_budget(c: _Checker, sc: Scenario) -> None:
+    """dt_s = 1e-6 used to be accepted and the run never ended: bound steps and drone-steps."""
+    if not (isinstance(sc.dt_s, (int, float)) and isinstance(sc.t_max_s, (int, float))
+            and sc.dt_s > 0):
+        return  # the range checks report these
+    steps = sc.t_max_s / sc.dt_s
+    if steps > MAX_STEPS:
+        raise c.fail("dt_s", f"t_max_s / dt_s = {sc.t_max_s:g} / {sc.dt_s:g} = {steps:.3g} steps "
+                     f"(allowed: at most {MAX_STEPS:g}; raise dt_s or lower t_max_s)")
+    work = steps * len(sc.drones)
+    if work > MAX_DRONE_STEPS:
+        raise c.fail("dt_s", f"t_max_s / dt_s x drones = {steps:.3g} x {len(sc.drones)} = "
+                     f"{work:.3g} drone-steps (allowed: at most {MAX_DRONE_STEPS:g}; raise dt_s, "
+                     "lower t_max_s or split the swarm)")
 
 
 def _inside_bounds(sc: Scenario, p: tuple[float, float]) -> bool:
@@ -109,8 +145,8 @@ def _check_drones(c: _Checker, sc: Scenario) -> None:
     lim = sc.limits
     for i, d in enumerate(sc.drones):
         key = f"drones[{i}]"
-        if isinstance(d.id, bool) or not isinstance(d.id, int) or d.id < 0:
-            raise c.fail(f"{key}.id", f"must be an integer >= 0 (got {d.id!r})")
+        if isinstance(d.id, bool) or not isinstance(d.id, int) or not 0 <= d.id <= MAX_DRONE_ID:
+            raise c.fail(f"{key}.id", f"must be an integer in [0, {MAX_DRONE_ID}] (got {d.id!r})")
         if d.id in seen:
             raise c.fail(f"{key}.id", f"duplicate id {d.id} (also drones[{seen[d.id]}].id)")
         seen[d.id] = i
@@ -134,15 +170,16 @@ def _check_drones(c: _Checker, sc: Scenario) -> None:
 
 
 def _check_pairwise(c: _Checker, sc: Scenario, attr: str) -> None:
+    """No two bodies overlap (spatial grid: 6,000 drones took 25 s with the pairwise loop)."""
     ds = sc.drones
-    for i in range(len(ds)):
-        for j in range(i + 1, len(ds)):
-            gap = math.dist(getattr(ds[i], attr), getattr(ds[j], attr))
-            need = ds[i].radius_m + ds[j].radius_m
-            if gap < need:
-                raise c.fail(f"drones[{j}].{attr}",
-                             f"overlaps drones[{i}].{attr}: centre distance {gap:g} m must be "
-                             f">= radius sum {need:g} m")
+    hit = first_disc_overlap([getattr(d, attr) for d in ds], [d.radius_m for d in ds])
+    if hit is not None:
+        i, j = hit
+        gap = math.dist(getattr(ds[i], attr), getattr(ds[j], attr))
+        need = ds[i].radius_m + ds[j].radius_m
+        raise c.fail(f"drones[{j}].{attr}",
+                     f"overlaps drones[{i}].{attr}: centre distance {gap:g} m must be "
+                     f">= radius sum {need:g} m")
 
 
 def _segments_cross(a, b, p, q) -> bool:
@@ -167,14 +204,11 @@ def _check_polygon(c: _Checker, poly: PolygonSpec, key: str) -> None:
         raise c.fail(f"{key}.vertices_m", f"needs at least 3 vertices (got {len(v)})")
     if abs(polygon_area(v)) < 1e-9:
         raise c.fail(f"{key}.vertices_m", "has zero area (collinear or repeated vertices)")
-    n = len(v)
-    for a in range(n):
-        for b in range(a + 2, n):
-            if a == 0 and b == n - 1:
-                continue  # adjacent through the closing edge
-            if _segments_cross(v[a], v[(a + 1) % n], v[b], v[(b + 1) % n]):
-                raise c.fail(f"{key}.vertices_m", f"edges {a} and {b} cross: the polygon "
-                             "must be simple (vertices in boundary order)")
+    hit = first_edge_crossing(v)  # grid over edge boxes: a 20,000-gon took > 60 s pairwise
+    if hit is not None:
+        a, b = hit
+        raise c.fail(f"{key}.vertices_m", f"edges {a} and {b} cross: the polygon "
+                     "must be simple (vertices in boundary order)")
 
 
 def point_in_polygon(p: tuple[float, float], vertices: Sequence[tuple[float, float]]) -> bool:
@@ -198,10 +232,28 @@ def _seg_dist(p, a, b) -> float:
 
 
 def polygon_clearance(p: tuple[float, float], vertices: Sequence[tuple[float, float]]) -> float:
-    """Signed distance from p to the polygon boundary [m] (negative inside)."""
-    n = len(vertices)
-    d = min(_seg_dist(p, vertices[k], vertices[(k + 1) % n]) for k in range(n))
-    return -d if point_in_polygon(p, vertices) else d
+    """Signed distance from p to the polygon boundary [m] (negative inside); numpy over the
+    edges, so a 20,000-vertex polygon costs milliseconds per point."""
+    if len(vertices) < 64:
+        n = len(vertices)
+        d = min(_seg_dist(p, vertices[k], vertices[(k + 1) % n]) for k in range(n))
+        return -d if point_in_polygon(p, vertices) else d
+    import numpy as np
+
+    a = np.asarray(vertices, dtype=float)
+    b = np.roll(a, -1, axis=0)
+    q = np.asarray(p, dtype=float)
+    ab, aq = b - a, q - a
+    L2 = np.einsum("ij,ij->i", ab, ab)
+    t = np.clip(np.einsum("ij,ij->i", aq, ab) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
+    t = np.where(L2 > 0, t, 0.0)
+    d = float(np.min(np.hypot(aq[:, 0] - t * ab[:, 0], aq[:, 1] - t * ab[:, 1])))
+    (x, y), (x1, y1), (x2, y2) = q, a.T, b.T
+    straddle = (y1 > y) != (y2 > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xc = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
+    inside = bool(np.count_nonzero(straddle & (x < xc)) % 2)
+    return -d if inside else d
 
 
 def _check_obstacles(c: _Checker, sc: Scenario) -> None:

@@ -274,14 +274,24 @@ def validate_scenario(scenario: Scenario, source: str = "<scenario>") -> Scenari
 
 
 def loads_scenario(text: str, source: str = "<string>") -> Scenario:
-    """Parses TOML text into a validated :class:`Scenario`."""
+    """Parses TOML text into a validated :class:`Scenario` (a leading UTF-8 byte-order mark,
+    as some editors write, is accepted)."""
+    if text.startswith("\ufeff"):
+        text = text[1:]
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         m = re.search(r"line (\d+)", str(exc))
         raise ScenarioError(f"invalid TOML: {exc}", source=source,
                             line=int(m.group(1)) if m else None) from None
-    return scenario_from_dict(data, source=source, text=text)
+    except RecursionError:
+        raise ScenarioError("invalid TOML: arrays or inline tables nested too deeply "
+                            "(a scenario needs at most 3 levels)", source=source) from None
+    try:
+        return scenario_from_dict(data, source=source, text=text)
+    except RecursionError:
+        raise ScenarioError("values nested too deeply (a scenario needs at most 3 levels)",
+                            source=source) from None
 
 
 def load_scenario(path: PathLike) -> Scenario:

@@ -6,8 +6,9 @@
 ///
 /// Equations (docs/algorithm.md §2):
 ///  LOS   Pr = Pt·Ar·cosψ·exp(−Ke·r)/(4π r²)                      (α = 2, A = Pt·Ar·cosψ/4π, B = Ke)
-///  NLOS  Pr = A·exp(−B·r)/r^α, single-scatter (Xu et al. 2008):
-///        A = Pt·Ar·Ks·P(θs)·φr·φt²·sin(θt+θr) / (32π³·sinθt·(1−cos(φt/2))),
+///  NLOS  Pr = A·exp(−B·r)/r^α, narrow-beam single scatter (B and the 1/r law of Xu et al.
+///        2008; their printed prefactor is ≈ sinθs/(4π³) of the integral, see algorithm.md §2):
+///        A = Pt·Ar·Ks·P(θs)·φr / sinθt,
 ///        B = Ke·(sinθt + sinθr)/sin(θt+θr),  θs = θt + θr,  α = 1 in the closed form.
 ///  Inverse for any α > 0:  r^α·e^{B r} = A/Pr  ⇒  r = (α/B)·W0((B/α)·(A/Pr)^{1/α})
 ///        (LOS: r = (2/Ke)·W0((Ke/2)·sqrt(K/Pr)); NLOS α=1: r = W0(A·B/Pr)/B).

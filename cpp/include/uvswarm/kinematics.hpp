@@ -18,6 +18,12 @@ struct DroneState {
   Vec2 velocity() const { return v_mps * Vec2(std::cos(heading_rad), std::sin(heading_rad)); }
 };
 
+/// Upper bounds of KinematicLimits (physically sensible for any drone, with a wide margin):
+/// speed 1000 m/s (≈ Mach 3), acceleration 1000 m/s² (≈ 100 g), turn rate 100 rad/s.
+inline constexpr double kMaxSpeed_mps = 1000.0;
+inline constexpr double kMaxAccel_mps2 = 1000.0;
+inline constexpr double kMaxTurnRate_radps = 100.0;
+
 /// Kinematic limits of the seed's parameter table: v in (0, 10) m/s, a in (-6, 6) m/s²,
 /// |omega| up to 4 rad/s (the seed's (0.1, 4) rad/s is read as magnitudes; 0 = straight is
 /// allowed, sign = turn direction; see docs/algorithm.md).

@@ -25,6 +25,11 @@ struct PredictedTrajectory {
   double sigma_radius_m(std::size_t k) const;
 };
 
+/// Samples k = 0..n-1 of a trajectory covering horizon_s at dt_s: n = floor(horizon/dt) + 1.
+/// Throws std::invalid_argument for dt_s <= 0, horizon_s < 0 or n > 1e7 (a horizon/dt typo such
+/// as 1e7 s / 0.1 s would otherwise exhaust memory: bad_alloc).
+std::size_t prediction_sample_count(double horizon_s, double dt_s);
+
 /// Constant-acceleration extrapolation (seed: rho(k) = rho(k-1) + T·V + ½T²·a,
 /// V(k) = V(k-1) + T·a) with zero covariance: the fallback predictor.
 PredictedTrajectory extrapolate_constant_acceleration(const Vec2& p_m, const Vec2& v_mps,
