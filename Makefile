@@ -6,7 +6,7 @@ PY     := $(VENV)/bin/python
 BUILD  ?= build/ctest
 JOBS   ?= $(shell nproc)
 
-.PHONY: all deps venv install install-dev reproduce test ctest pytest bench clean
+.PHONY: all deps venv install install-dev reproduce test ctest pytest bench clean sanitize tsan
 
 all: install
 
@@ -37,6 +37,25 @@ ctest: deps venv
 	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF
 	cmake --build $(BUILD) -j $(JOBS)
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j $(JOBS)
+
+# Sanitizer runs (a CI step, not part of `make test`: the instrumented build of every ctest
+# executable takes several minutes on 2 cores). ASan + UBSan incl. float-cast-overflow over the
+# whole ctest suite; ThreadSanitizer over the multi-threaded simulator test.
+sanitize: deps venv
+	$(PY) -m pip install -q pybind11
+	cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF -DUVSWARM_SANITIZE=ON
+	cmake --build build/asan -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	      ctest --test-dir build/asan --output-on-failure --no-tests=error -j $(JOBS)
+
+tsan: deps venv
+	$(PY) -m pip install -q pybind11
+	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF -DUVSWARM_SANITIZE_THREAD=ON
+	cmake --build build/tsan -j $(JOBS) --target test_simulator
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	      ctest --test-dir build/tsan -R '^test_simulator$$' --output-on-failure --no-tests=error
 
 pytest: install
 	$(PY) -m pytest -q tests
