@@ -161,7 +161,7 @@ def test_spatial_grid_huge_coordinates_match_brute_force():
     g.build(pts)
     for k, q in enumerate(pts):
         got = g.query(tuple(q), 3.0, k)
-        want = [j for j in range(len(pts)) if j != k and np.sum((pts[j] - q) ** 2) <= 9.0]
+        want = [j for j in range(len(pts)) if j != k and np.hypot(*(pts[j] - q)) <= 3.0]
         assert got == want
 
 

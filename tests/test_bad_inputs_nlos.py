@@ -72,7 +72,7 @@ def single_scatter_integral(ch: u.ChannelParams, r: float, n_psi=20, n_chi=64, n
 GEOMETRIES = [
     (math.radians(30), math.radians(30), math.radians(15), math.radians(30)),  # defaults
     (math.radians(45), math.radians(45), math.radians(10), math.radians(20)),
-    (math.radians(20), math.radians(40), math.radians(6), math.radians(12)),
+    (math.radians(20), math.radians(40), math.radians(3), math.radians(12)),
 ]
 
 

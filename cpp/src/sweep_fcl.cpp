@@ -53,6 +53,9 @@ double ca_fraction(const fcl::CollisionGeometryd& g1, const Vec2& a0, const Vec2
   const double v_rel = (da - db).norm();
   fcl::DistanceRequestd req;
   req.gjk_solver_type = fcl::GST_INDEP;  // libccd's GJK degenerates on fcl::Convex (BUILD-NOTES)
+  // GJK's termination tolerance (FCL sets it from distance_tolerance): the default 1e-6 left
+  // errors of 1e-5 m at a prism corner, i.e. a contact 1 µs late at 10 m/s.
+  req.distance_tolerance = 1e-12;
   double tau = 0.0;
   for (int it = 0; it < kCaMaxIter; ++it) {
     fcl::DistanceResultd res;
