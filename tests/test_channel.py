@@ -61,13 +61,13 @@ def test_nlos_alpha1_matches_scipy_lambertw():
 
 
 def test_nlos_geometry_terms():
-    """A and B of the Xu single-scatter model, recomputed here from the published formula."""
+    """A (narrow-beam single scatter, docs/algorithm.md §2; checked against a numerical integral
+    in test_bad_inputs_nlos.py) and B of Xu et al.'s model, recomputed here."""
     ch = nlos()
     g, atm = ch.nlos, ch.atmosphere
     ts = g.theta_t_rad + g.theta_r_rad
     p = u.phase_function(atm, ts)
-    a = (ch.Pt_W * ch.Ar_m2 * atm.Ks_per_m * p * g.phi_r_rad * g.phi_t_rad**2 * math.sin(ts)
-         / (32 * math.pi**3 * math.sin(g.theta_t_rad) * (1 - math.cos(g.phi_t_rad / 2))))
+    a = ch.Pt_W * ch.Ar_m2 * atm.Ks_per_m * p * g.phi_r_rad / math.sin(g.theta_t_rad)
     b = atm.Ke_per_m * (math.sin(g.theta_t_rad) + math.sin(g.theta_r_rad)) / math.sin(ts)
     assert ch.amplitude_A == pytest.approx(a, rel=1e-14)
     assert ch.decay_B_per_m == pytest.approx(b, rel=1e-14)
