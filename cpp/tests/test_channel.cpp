@@ -98,5 +98,16 @@ int main() {
   // Seed form: dimensionally inconsistent, differs from the physical inverse.
   const double rs = seed_form_range_m(los.Pt_W, los.Ar_m2, ke, pr);
   EXPECT_TRUE(std::isfinite(rs) && std::abs(rs - r) > 1.0);
+  // Issue 12: these spun forever (unbounded bracket search lost to rounding); now the range
+  // (e^{-2.3e20} m, e^{-6.9e299} m) is reported as not representable.
+  EXPECT_THROWS(range_from_power_numeric_m(1e-9, 1e-3, 1e-20, 1e-8), std::domain_error);
+  EXPECT_THROWS(range_from_power_numeric_m(1.0, 0.0, 1e-300, 2.0), std::domain_error);
+  EXPECT_NEAR(range_from_power_numeric_m(1.0, 0.0, 2.0, 1.0 / 400.0), 20.0, 1e-12);
+  {  // a denormal extinction coefficient is rejected, not turned into inf / NaN ranges
+    ChannelParams ch;
+    ch.atmosphere.Kr_per_m = ch.atmosphere.Km_per_m = 0.0;
+    ch.atmosphere.Ka_per_m = 1e-308;
+    EXPECT_THROWS(detection_range_m(ch), std::invalid_argument);
+  }
   return uvswarm_test::report("test_channel");
 }

@@ -1,5 +1,6 @@
 // Spatial grid hash vs brute-force neighbour search on random sets (dense, sparse, clustered,
 // huge coordinates forcing hash-slot collisions), include masks and bad input.
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -81,6 +82,21 @@ int main() {
     g.build({});
     g.query({0, 0}, 5.0, out);
     EXPECT_TRUE(out.empty());
+  }
+  // Huge coordinates (issue 12): floor(x / cell) beyond int64 was undefined behaviour (UBSan)
+  // and the query then missed the point itself. Every point must find itself.
+  {
+    const std::vector<Vec2> p = {Vec2(1e300, -1e300), Vec2(-1e300, 1e300), Vec2(9.3e18, 9.3e18),
+                                 Vec2(-9.3e18, 0.0), Vec2(1.7e308, 1.7e308), Vec2(0.0, 0.0)};
+    for (double cell : {1e-3, 1.0, 1e3}) {
+      SpatialGrid g(cell);
+      g.build(p);
+      std::vector<int> out;
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        g.query(p[k], 0.0, out);
+        EXPECT_TRUE(std::find(out.begin(), out.end(), int(k)) != out.end());
+      }
+    }
   }
   // Bad input.
   EXPECT_THROWS(SpatialGrid(0.0), std::invalid_argument);

@@ -52,13 +52,9 @@ def _cmd_run(a: argparse.Namespace) -> int:
     sc = resolve_scenario(a.scenario)
     _planner(a.planner)
     plots = _plots()
-    from . import _core
-    from .simulate import scenario_config, simulate
+    from .simulate import simulate
 
-    try:  # anything the C++ config check rejects is the user's input, not an internal error
-        _core.validate_sim_config(scenario_config(sc, a.planner, a.seed, a.threads))
-    except ValueError as exc:
-        raise UserError(f"{a.scenario}: {exc}") from None
+    _check_config(a, sc)
     res = simulate(sc, planner=a.planner, seed=a.seed, threads=a.threads)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -74,6 +70,22 @@ def _cmd_run(a: argparse.Namespace) -> int:
           f"near_misses={m.near_misses}")
     print(f"wrote {out / 'result.npz'}, {out / 'metrics.json'}, {out / 'trajectories.png'}")
     return 0
+
+
+def _check_config(a: argparse.Namespace, sc) -> None:
+    """Anything the C++ config check rejects is the user's input (exit 2), not an internal
+    error: the scenario checks mirror the core's bounds, this is the net behind them."""
+    import importlib
+
+    from . import _core
+
+    config = getattr(importlib.import_module("uvswarm.simulate"), "scenario_config", None)
+    if config is None or not hasattr(_core, "validate_sim_config"):
+        return
+    try:
+        _core.validate_sim_config(config(sc, a.planner, a.seed, a.threads))
+    except ValueError as exc:
+        raise UserError(f"{a.scenario}: {exc}") from None
 
 
 def _cmd_reproduce(a: argparse.Namespace) -> int:
