@@ -2,7 +2,7 @@
 axis-aligned perpendicular crossings (fcl::continuousCollide with conservative advancement).
 It now advances conservatively on FCL's distance query; checked against the analytic sweep
 (itself checked against numpy roots in test_sweep.py) on axis-aligned, grazing and degenerate
-cases: never a miss, never late, early by at most the 1 µm contact tolerance."""
+cases: never a miss, never late, early by at most the 1 nm contact tolerance."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ import pytest
 import uvswarm as u
 
 FCL, ANALYTIC = u.SweepBackend.FCL, u.SweepBackend.Analytic
-TOL_S = 1e-4  # allowed earliness [s]: 1 µm contact tolerance at these speeds, plus GJK error
+TOL_S = 1e-4  # allowed earliness [s]: 1 nm contact tolerance at these speeds, plus GJK error
 
 
 def line(p0, p1, n=11, t0=0.0, dt=0.1) -> u.SampledPath:
@@ -67,7 +67,7 @@ def test_head_on_and_parallel_axis_aligned():
 
 @pytest.mark.parametrize("gap", [1e-3, 1e-2, 0.1])
 def test_grazing_near_misses_and_near_hits(gap):
-    """Closest approach R ± gap: a miss stays a miss (up to the µm tolerance), a hit is found."""
+    """Closest approach R ± gap: a miss stays a miss (up to the nm tolerance), a hit is found."""
     R = 1.0
     for miss in (True, False):
         y = R + gap if miss else R - gap

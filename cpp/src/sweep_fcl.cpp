@@ -33,10 +33,12 @@ fcl::Transform3d at(const Vec2& p) {
 }
 
 /// Contact tolerance of the conservative advancement [m]: a gap at or below it is contact
-/// (1 µm, far below any body radius; FCL's GJK distance is accurate to well within it).
-constexpr double kCaTol_m = 1e-6;
-/// Iteration cap of one segment's advancement; reached only by passes grazing within a few
-/// µm, which are then reported as contact (conservative: never late, never a miss).
+/// (1 nm; FCL's GJK distance with distance_tolerance 1e-12 is accurate to well within it, and a
+/// pass grazing at 1e-7 m stays a miss as in the analytic sweep).
+constexpr double kCaTol_m = 1e-9;
+/// Iteration cap of one segment's advancement (≈ sqrt(2R/gap) steps near a grazing pass);
+/// reached only by passes grazing within a few nm, which are then reported as contact
+/// (conservative: never late, never a miss).
 constexpr int kCaMaxIter = 20000;
 
 /// Contact fraction of two shapes moving by translation over one segment, or kNoContact.
@@ -47,8 +49,13 @@ constexpr int kCaMaxIter = 20000;
 /// FCL's own fcl::continuousCollide (CCDM_TRANS + CCDC_CONSERVATIVE_ADVANCEMENT) is not used:
 /// it was late or reported no contact in 150 of 551 axis-aligned perpendicular crossings
 /// (e.g. (100,100)->(110,100) against (105,95)->(105,105), radii 0.5: 0.4293 exact, none).
+/// `inflate_m` is subtracted from FCL's distance: a moving disc of radius r against a prism is
+/// a point (tiny sphere) inflated by r, since GJK between a sphere and a polytope corner stops
+/// µm short of the true distance (a contact 1 µs late at 10 m/s) while point-vs-polytope GJK
+/// terminates exactly.
 double ca_fraction(const fcl::CollisionGeometryd& g1, const Vec2& a0, const Vec2& a1,
-                   const fcl::CollisionGeometryd& g2, const Vec2& b0, const Vec2& b1) {
+                   const fcl::CollisionGeometryd& g2, const Vec2& b0, const Vec2& b1,
+                   double inflate_m = 0.0) {
   const Vec2 da = a1 - a0, db = b1 - b0;
   const double v_rel = (da - db).norm();
   fcl::DistanceRequestd req;
@@ -60,7 +67,7 @@ double ca_fraction(const fcl::CollisionGeometryd& g1, const Vec2& a0, const Vec2
   for (int it = 0; it < kCaMaxIter; ++it) {
     fcl::DistanceResultd res;
     fcl::distance(&g1, at(a0 + tau * da), &g2, at(b0 + tau * db), req, res);
-    const double d = res.min_distance;  // <= 0 (or -1) when touching or penetrating
+    const double d = res.min_distance - inflate_m;  // <= 0 when touching or penetrating
     if (d <= kCaTol_m) return tau;
     if (!(v_rel > 0.0)) return kNoContact;  // no relative motion: the gap stays d
     tau += (d - 0.5 * kCaTol_m) / v_rel;
@@ -188,11 +195,12 @@ double FclObstacleShapes::distance(const Vec2& p_m, double r_m) const {
 
 double FclObstacleShapes::first_contact_fraction(const Vec2& p0_m, const Vec2& p1_m,
                                                  double r_m) const {
-  const fcl::Sphered body(std::max(r_m, kMinFclRadius_m));
+  const fcl::Sphered point(kMinFclRadius_m);
+  const double inflate_m = std::max(r_m - kMinFclRadius_m, 0.0);
   double best = kNoContact;
   for (const Placed& s : shapes_) {
     const Vec2 c(s.translation_m.x(), s.translation_m.y());
-    const double tau = ca_fraction(body, p0_m, p1_m, *s.shape, c, c);
+    const double tau = ca_fraction(point, p0_m, p1_m, *s.shape, c, c, inflate_m);
     if (tau >= 0.0 && (best < 0.0 || tau < best)) best = tau;
   }
   return best;
