@@ -1,4 +1,4 @@
-"""Command line: ``uvswarm {run, reproduce, list, plot, campaign}`` (also ``python -m uvswarm``).
+"""Command line: ``uvswarm {run, reproduce, list, plot, replay, campaign}`` (also ``python -m uvswarm``).
 
 Exit codes: 0 success, 2 usage or user error (bad scenario file, unknown planner or scenario,
 unreadable result: one message on stderr, no traceback), 1 internal failure (traceback with
@@ -12,10 +12,12 @@ import json
 import logging
 import os
 import sys
+import time
 import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
+from .optional import have, missing_note
 from .scenario_check import ScenarioError, known_planners
 
 log = logging.getLogger("uvswarm")
@@ -44,6 +46,27 @@ def _plots():
     return plots
 
 
+def _plots_or_note(skipped: str):
+    """The plotting module, or None after one note on stderr saying what the plot extra adds
+    (commands whose job is not plotting still do it without matplotlib)."""
+    if have("plot"):
+        from . import plots
+
+        return plots
+    print(missing_note("plot", skipped), file=sys.stderr)
+    return None
+
+
+def _status(msg: str) -> None:
+    print(msg, file=sys.stderr, flush=True)
+
+
+def _check_backend(backend: str) -> None:
+    if backend == "dask" and not have("campaign"):
+        raise UserError("--backend dask needs dask.distributed, which is not installed: "
+                        "pip install 'uvswarm[campaign]', or use --backend processes")
+
+
 def _cmd_run(a: argparse.Namespace) -> int:
     from .campaign import resolve_scenario
     from .metrics import compute_metrics
@@ -51,7 +74,7 @@ def _cmd_run(a: argparse.Namespace) -> int:
 
     sc = resolve_scenario(a.scenario)
     _planner(a.planner)
-    plots = _plots()
+    plots = _plots_or_note("trajectories.png" + (" and the GIF" if a.gif else ""))
     from .simulate import simulate
 
     res = simulate(sc, planner=a.planner, seed=a.seed, threads=a.threads)
@@ -60,24 +83,33 @@ def _cmd_run(a: argparse.Namespace) -> int:
     m = compute_metrics(res)
     save_npz(res, out / "result.npz")
     (out / "metrics.json").write_text(json.dumps(m.to_dict(), indent=1, allow_nan=False))
-    plots.plot_trajectories([res], out / "trajectories.png")
-    if a.gif:
-        plots.animate_run(res, out / "replay.gif")
+    wrote = [out / "result.npz", out / "metrics.json"]
+    if plots is not None:
+        wrote.append(plots.plot_trajectories([res], out / "trajectories.png"))
+        if a.gif:
+            wrote.append(plots.animate_run(res, out / "replay.gif"))
     print(f"{sc.name} / {a.planner} / seed {a.seed}: success={m.success} "
           f"path={m.total_path_length_m:.1f} m makespan={m.makespan_s:.2f} s "
           f"min_gap={m.min_gap_m:.2f} m collisions={m.collisions} "
           f"near_misses={m.near_misses}")
-    print(f"wrote {out / 'result.npz'}, {out / 'metrics.json'}, {out / 'trajectories.png'}")
+    print("wrote " + ", ".join(str(f) for f in wrote))
     return 0
 
 
 def _cmd_reproduce(a: argparse.Namespace) -> int:
     from .reproduce import reproduce
 
+    _check_backend(a.backend)
+    t0 = time.perf_counter()
+    figures = _plots_or_note("figures") is not None
     rep = reproduce(out_dir=a.out, seeds=a.seeds, quick=a.quick, backend=a.backend,
-                    n_workers=a.workers, gif=not a.no_gif, progress=not a.no_progress)
+                    n_workers=a.workers, gif=not a.no_gif, progress=not a.no_progress,
+                    figures=figures, status=None if a.no_progress else _status)
     print(rep["table_md"])
-    print(f"wrote {len(rep['files'])} files to {a.out}/")
+    meta = rep["meta"]
+    print(f"wrote {len(rep['files'])} files to {a.out}/ in {time.perf_counter() - t0:.1f} s "
+          f"(simulation {meta['simulation_wall_time_s']} s, figures "
+          f"{meta['figures_wall_time_s']}{' s' if figures else ''})")
     return 0
 
 
@@ -104,24 +136,47 @@ def _cmd_list(a: argparse.Namespace) -> int:
     return 0
 
 
-def _cmd_plot(a: argparse.Namespace) -> int:
+def _load_result(arg: str):
+    """A result.npz path, or a run directory holding one; UserError when unreadable."""
     from .resultio import load_npz
 
-    plots = _plots()
-    src = Path(a.result)
+    src = Path(arg)
+    if src.is_dir():
+        src = src / "result.npz"
     if not src.is_file():
         raise UserError(f"{src}: no such result file")
     try:
-        res = load_npz(src)
+        return src, load_npz(src)
     except ValueError as exc:
         raise UserError(str(exc)) from None
+
+
+def _out_name(src: Path, kind: str) -> str:
+    """File names of derived outputs: ``<kind>`` next to a ``result.npz`` (the names ``uvswarm
+    run`` writes, so ``plot`` regenerates them instead of writing identical copies), else
+    ``<stem>_<kind>``."""
+    return kind if src.stem == "result" else f"{src.stem}_{kind}"
+
+
+def _cmd_plot(a: argparse.Namespace) -> int:
+    plots = _plots()
+    src, res = _load_result(a.result)
     out = Path(a.out) if a.out else src.parent
-    files = [plots.plot_trajectories([res], out / f"{src.stem}_trajectories.png"),
-             plots.plot_separation([res], out / f"{src.stem}_separation.png"),
-             plots.plot_prediction_error([res], out / f"{src.stem}_ukf.png")]
+    files = [plots.plot_trajectories([res], out / _out_name(src, "trajectories.png")),
+             plots.plot_separation([res], out / _out_name(src, "separation.png")),
+             plots.plot_prediction_error([res], out / _out_name(src, "ukf.png"))]
     if a.gif:
-        files.append(plots.animate_run(res, out / f"{src.stem}.gif"))
+        files.append(plots.animate_run(res, out / _out_name(src, "replay.gif")))
     print("wrote " + ", ".join(str(f) for f in files))
+    return 0
+
+
+def _cmd_replay(a: argparse.Namespace) -> int:
+    from .replay_html import write_replay
+
+    src, res = _load_result(a.run)
+    out = Path(a.out) if a.out else src.parent / _out_name(src, "replay.html")
+    print(f"wrote {write_replay(res, out)} (self-contained; open it in a browser)")
     return 0
 
 
@@ -131,6 +186,7 @@ def _cmd_campaign(a: argparse.Namespace) -> int:
 
     for p in a.planners:
         _planner(p)
+    _check_backend(a.backend)
     if a.perturb_m < 0:
         raise UserError(f"--perturb-m must be >= 0 (got {a.perturb_m:g})")
     rep = campaign(a.scenarios, a.planners, range(a.seed0, a.seed0 + a.seeds), out_dir=a.out,
@@ -177,10 +233,16 @@ def build_parser() -> argparse.ArgumentParser:
     li = sub.add_parser("list", help="built-in scenarios and planners with their parameters")
     li.set_defaults(func=_cmd_list)
     pl = sub.add_parser("plot", help="figures of a saved result.npz")
-    pl.add_argument("result", help="a result.npz written by 'uvswarm run'")
+    pl.add_argument("result", help="a result.npz written by 'uvswarm run' (or its directory)")
     pl.add_argument("--out", default=None, help="output directory (default: next to it)")
     pl.add_argument("--gif", action="store_true")
     pl.set_defaults(func=_cmd_plot)
+    rp = sub.add_parser("replay", help="interactive HTML replay of a saved run (one file, "
+                        "no network needed)")
+    rp.add_argument("run", help="a run directory of 'uvswarm run' or its result.npz")
+    rp.add_argument("--out", default=None,
+                    help="output .html (default: replay.html next to the result)")
+    rp.set_defaults(func=_cmd_replay)
     c = sub.add_parser("campaign", help="Monte Carlo over scenarios x planners x seeds")
     c.add_argument("--scenarios", nargs="+", default=["scenario1", "scenario2"])
     c.add_argument("--planners", nargs="+", default=["uavf", "vfh_plus", "vfh_star"])

@@ -9,7 +9,6 @@ its path.
 from __future__ import annotations
 
 import logging
-import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -17,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from .metrics import separation_over_time
+from .plot_frame import drone_colors, drone_handles, draw_bounds, seed_text, shared_limits
 
 log = logging.getLogger(__name__)
 
@@ -66,18 +66,17 @@ def _instant_index(result: Any, instant_s: float | None) -> int:
 
 
 def _drone_colors(n: int) -> list:
-    from matplotlib import colormaps
-
-    cmap = colormaps["tab10" if n <= 10 else "turbo"]
-    return [cmap(i % 10) if n <= 10 else cmap(i / max(1, n - 1)) for i in range(n)]
+    return drone_colors(n)
 
 
-def _draw_run(ax, result: Any, instant_s: float | None, show_fence: bool = True) -> None:
+def _draw_run(ax, result: Any, instant_s: float | None, show_fence: bool = True,
+              limits: tuple | None = None) -> None:
     sc = result.scenario
     p = np.asarray(result.p_m)
     act = np.asarray(result.active, bool)
     n = p.shape[1]
     cols = _drone_colors(n)
+    draw_bounds(ax, sc)
     _draw_obstacles(ax, sc)
     for i in range(n):
         last = np.flatnonzero(act[:, i])
@@ -92,7 +91,12 @@ def _draw_run(ax, result: Any, instant_s: float | None, show_fence: bool = True)
         _draw_fence(ax, sc, p[k, live], [c for c, ok in zip(cols, live) if ok])
     ax.plot(p[k, live, 0], p[k, live, 1], "s", color="k", markersize=3, zorder=5)
     ax.set_title(f"{label(result.planner)}  (fence at t = {result.t_s[k]:.1f} s)", fontsize=9)
-    ax.set_aspect("equal", adjustable="datalim")
+    if limits is not None:
+        ax.set_xlim(*limits[0])
+        ax.set_ylim(*limits[1])
+        ax.set_aspect("equal", adjustable="box")
+    else:
+        ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.grid(True, linewidth=0.3)
@@ -100,46 +104,61 @@ def _draw_run(ax, result: Any, instant_s: float | None, show_fence: bool = True)
 
 def plot_trajectories(results: Sequence[Any], path: str | Path,
                       instant_s: float | None = None, show_fence: bool = True) -> Path:
-    """One figure for one scenario: one panel per run (e.g. per planner), obstacles, start (o)
-    and goal (*) markers, and the fence zones R1 (solid), R2 (dashed), R3 (dotted) around the
-    active drones at ``instant_s`` (default: the instant of minimum separation of each run)."""
+    """One figure for one scenario: one panel per run (e.g. per planner) on the same axis
+    limits, obstacles, the scenario bounds (dashed), start (o) and goal (*) markers, and the
+    fence zones R1 (solid), R2 (dashed), R3 (dotted) around the active drones at
+    ``instant_s`` (default: the instant of minimum separation of each run). The legend below
+    names each drone; the title states the seed."""
     if not results:
         raise ValueError("plot_trajectories needs at least one result")
-    fig = _figure(4.2 * len(results) + 0.4, 4.6)
-    axes = fig.subplots(1, len(results), squeeze=False)[0]
+    fig = _figure(4.2 * len(results) + 0.4, 5.3)
+    axes = fig.subplots(1, len(results), squeeze=False, sharex=True, sharey=True)[0]
+    limits = shared_limits(results)
     for ax, r in zip(axes, results):
-        _draw_run(ax, r, instant_s, show_fence)
+        _draw_run(ax, r, instant_s, show_fence, limits)
+    extra = []
     if show_fence:
         from matplotlib.lines import Line2D
 
         f = results[0].scenario.fence
-        handles = [Line2D([], [], color="0.3", linestyle=ls, linewidth=0.8,
-                          label=f"{name} = {r:g} m")
-                   for name, r, ls in (("R1", f.R1_m, "-"), ("R2", f.R2_m, "--"),
-                                       ("R3", f.R3_m, ":"))]
-        axes[0].legend(handles=handles, fontsize=7, loc="best", title="fence", title_fontsize=7)
-    fig.suptitle(f"{results[0].scenario.name}: trajectories (o start, * goal)", fontsize=11)
+        extra = [Line2D([], [], color="0.3", linestyle=ls, linewidth=0.8,
+                        label=f"fence {name} = {r:g} m")
+                 for name, r, ls in (("R1", f.R1_m, "-"), ("R2", f.R2_m, "--"),
+                                     ("R3", f.R3_m, ":"))]
+    handles = drone_handles(results[0], _drone_colors(len(results[0].ids)), extra)
+    fig.legend(handles=handles, loc="outside lower center", fontsize=7,
+               ncol=min(len(handles), 8), frameon=False)
+    fig.suptitle(f"{results[0].scenario.name}: trajectories ({seed_text(results)})",
+                 fontsize=11)
     return _save(fig, path)
 
 
 def plot_separation(results: Sequence[Any], path: str | Path) -> Path:
-    """Minimum surface gap (centre distance minus radius sum) over time, one line per run."""
+    """Minimum surface gap (centre distance minus radius sum) over time, one line per run.
+    The y axis is linear below 1 m and logarithmic above (symlog); it starts at 0 unless a run
+    has a negative gap (a collision), so no height is spent on an empty negative region."""
     fig = _figure(7.0, 3.6)
     ax = fig.subplots()
     margin = results[0].scenario.safety_margin_m if results else 0.0
+    lowest = 0.0
     for r in results:
         s = separation_over_time(r)
         ok = np.isfinite(s["min_gap_m"])
+        if ok.any():
+            lowest = min(lowest, float(np.min(s["min_gap_m"][ok])))
         ax.plot(s["t_s"][ok], s["min_gap_m"][ok], label=label(r.planner),
                 color=PLANNER_COLORS.get(r.planner), linewidth=1.2)
-    ax.axhline(0.0, color="k", linewidth=0.8, label="collision (gap 0)")
+    if lowest < 0.0:
+        ax.axhline(0.0, color="k", linewidth=0.8, label="collision (gap 0)")
     ax.axhline(margin, color="k", linestyle="--", linewidth=0.8,
-               label=f"safety margin {margin:g} m")
+               label=f"safety margin {margin:g} m (near miss below)")
     ax.set_yscale("symlog", linthresh=1.0)
+    ax.set_ylim(bottom=1.15 * lowest if lowest < 0.0 else 0.0)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("min pairwise gap [m]")
     if results:
-        ax.set_title(f"{results[0].scenario.name}: separation over time", fontsize=10)
+        ax.set_title(f"{results[0].scenario.name}: separation over time "
+                     f"({seed_text(results)})", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(True, linewidth=0.3)
     return _save(fig, path)
@@ -154,9 +173,34 @@ def _binned_mean(x: np.ndarray, y: np.ndarray, bins: np.ndarray):
         return 0.5 * (bins[1:] + bins[:-1]), sums / cnt
 
 
+def _horizon_panel(ax, results: Sequence[Any]) -> None:
+    """Mean position error versus prediction horizon: a line per run over every horizon the
+    result holds (``pred_err_horizon`` may carry several), or bars when each run has a single
+    horizon (one point per planner reads badly as a line plot)."""
+    per_run = []
+    for r in results:
+        h = np.asarray(r.pred_err_horizon, float).reshape(-1, 5)
+        h = h[np.isfinite(h[:, 4])]
+        hz = np.unique(h[:, 3])
+        per_run.append((r, hz, [float(np.mean(h[h[:, 3] == z, 4])) for z in hz]))
+    if all(hz.size <= 1 for _, hz, _ in per_run):
+        shown = [(r, hz, m) for r, hz, m in per_run if hz.size == 1]
+        ax.bar([label(r.planner) for r, _, _ in shown], [m[0] for _, _, m in shown],
+               color=[PLANNER_COLORS.get(r.planner, "0.5") for r, _, _ in shown])
+        hs = sorted({float(hz[0]) for _, hz, _ in shown})
+        ax.set_xlabel("planner (prediction horizon "
+                      + ", ".join(f"{z:g}" for z in hs) + " s)" if hs else "planner")
+    else:
+        for r, hz, m in per_run:
+            if hz.size:
+                ax.plot(hz, m, "o-", label=label(r.planner), color=PLANNER_COLORS.get(r.planner))
+        ax.set_xlabel("prediction horizon [s]")
+    ax.set_ylabel("mean position error [m]")
+
+
 def plot_prediction_error(results: Sequence[Any], path: str | Path) -> Path:
     """UKF errors: (left) relative-distance error over time, (right) mean distance error versus
-    prediction horizon, one line per run."""
+    prediction horizon (see :func:`_horizon_panel`), one colour per run."""
     fig = _figure(9.0, 3.6)
     ax_t, ax_h = fig.subplots(1, 2)
     for r in results:
@@ -166,67 +210,17 @@ def plot_prediction_error(results: Sequence[Any], path: str | Path) -> Path:
             bins = np.linspace(float(np.min(e[:, 0])), float(np.max(e[:, 0])) + 1e-9, 31)
             c, m = _binned_mean(e[:, 0], e[:, 3], bins)
             ax_t.plot(c, m, label=label(r.planner), color=col)
-        h = np.asarray(r.pred_err_horizon, float).reshape(-1, 5)
-        if h.shape[0]:
-            hz = np.unique(h[:, 3])
-            ax_h.plot(hz, [np.mean(h[h[:, 3] == z, 4]) for z in hz], "o-",
-                      label=label(r.planner), color=col)
+    _horizon_panel(ax_h, results)
     ax_t.set_xlabel("t [s]")
     ax_t.set_ylabel("mean relative-distance error [m]")
-    ax_h.set_xlabel("prediction horizon [s]")
-    ax_h.set_ylabel("mean position error [m]")
     for ax in (ax_t, ax_h):
         ax.grid(True, linewidth=0.3)
         if ax.lines:
             ax.legend(fontsize=8)
     if results:
-        fig.suptitle(f"{results[0].scenario.name}: UKF prediction error", fontsize=10)
+        fig.suptitle(f"{results[0].scenario.name}: UKF prediction error "
+                     f"({seed_text(results)})", fontsize=10)
     return _save(fig, path)
-
-
-def animate_run(result: Any, path: str | Path, max_frames: int = 100, fps: int = 10,
-                dpi: int = 60, trail_steps: int = 30) -> Path:
-    """Animated GIF replay (PillowWriter). Frames are subsampled to at most ``max_frames`` so
-    the file stays small (about 1 MB at the defaults)."""
-    from matplotlib.animation import FuncAnimation, PillowWriter
-
-    p = np.asarray(result.p_m)
-    act = np.asarray(result.active, bool)
-    T, n, _ = p.shape
-    frames = np.unique(np.linspace(0, T - 1, min(max_frames, T)).round().astype(int))
-    stride = max(1, math.ceil(T / max(1, frames.size)))
-    fig = _figure(5.0, 5.0, layout=None)  # a layout engine per frame costs more than drawing
-    ax = fig.add_axes((0.12, 0.08, 0.84, 0.84))
-    _draw_obstacles(ax, result.scenario)
-    cols = _drone_colors(n)
-    lo = np.nanmin(p.reshape(-1, 2), axis=0) - 10.0
-    hi = np.nanmax(p.reshape(-1, 2), axis=0) + 10.0
-    ax.set_xlim(lo[0], hi[0])
-    ax.set_ylim(lo[1], hi[1])
-    ax.set_aspect("equal")
-    for i in range(n):
-        ax.plot(*result.goal_m[i], "*", color=cols[i], markersize=8)
-    trails = [ax.plot([], [], color=cols[i], linewidth=1.0)[0] for i in range(n)]
-    dots = ax.scatter(p[0, :, 0], p[0, :, 1], c=cols, s=18, zorder=5)
-    title = ax.set_title("")
-
-    def update(k: int):
-        k0 = max(0, k - trail_steps * stride)
-        for i, tr in enumerate(trails):
-            tr.set_data(p[k0:k + 1, i, 0], p[k0:k + 1, i, 1])
-        dots.set_offsets(p[k])
-        dots.set_alpha(None)
-        dots.set_sizes(np.where(act[k], 18, 6))
-        title.set_text(f"{result.scenario.name} / {label(result.planner)}  "
-                       f"t = {result.t_s[k]:.1f} s")
-        return [*trails, dots, title]
-
-    anim = FuncAnimation(fig, update, frames=frames, blit=False)
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    anim.save(out, writer=PillowWriter(fps=fps), dpi=dpi)
-    log.info("wrote %s (%d frames, %.0f kB)", out, frames.size, out.stat().st_size / 1e3)
-    return out
 
 
 def _save(fig, path: str | Path, dpi: int = 120) -> Path:
@@ -235,3 +229,6 @@ def _save(fig, path: str | Path, dpi: int = 120) -> Path:
     fig.savefig(out, dpi=dpi)
     log.info("wrote %s", out)
     return out
+
+
+from .plots_gif import animate_run  # noqa: E402,F401  (re-exported: plots.animate_run)

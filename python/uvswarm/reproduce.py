@@ -16,6 +16,7 @@ from typing import Any
 
 from . import builtins
 from .campaign import Task, run_tasks
+from .optional import have
 from .report import PLANNER_ORDER, aggregate, render_markdown, write_report
 from .scenario_io import save_scenario
 
@@ -30,7 +31,7 @@ class ReproduceError(RuntimeError):
 
 def _figures(out: Path, results: dict[tuple[str, str], Any], scenarios: Sequence[str],
              planners: Sequence[str], gif: tuple[str, str] | None,
-             gif_frames: int) -> list[Path]:
+             gif_frames: int, status: Callable[[str], None]) -> list[Path]:
     from . import plots
 
     files = []
@@ -38,12 +39,19 @@ def _figures(out: Path, results: dict[tuple[str, str], Any], scenarios: Sequence
         rs = [results[(sc, p)] for p in planners if (sc, p) in results]
         if not rs:
             continue
+        status(f"figures: {sc} (trajectories, separation, UKF error)")
         files.append(plots.plot_trajectories(rs, out / f"{sc}_trajectories.png"))
         files.append(plots.plot_separation(rs, out / f"{sc}_separation.png"))
         files.append(plots.plot_prediction_error(rs, out / f"{sc}_ukf.png"))
     if gif is not None and gif in results:
+        step = max(1, gif_frames // 4)
+
+        def frame(done: int, total: int) -> None:
+            if done % step == 0 or done == total:
+                status(f"GIF replay {gif[0]}/{gif[1]}: frame {done}/{total}")
+
         files.append(plots.animate_run(results[gif], out / f"{gif[0]}_{gif[1]}.gif",
-                                       max_frames=gif_frames))
+                                       max_frames=gif_frames, progress=frame))
     return files
 
 
@@ -52,9 +60,16 @@ def reproduce(out_dir: str | Path = "results", seeds: int = 10, quick: bool = Fa
               scheduler: str | None = None, planners: Sequence[str] = PLANNER_ORDER,
               scenarios: Sequence[str] = SCENARIOS, gif: bool = True, gif_frames: int = 80,
               progress: bool = True,
-              simulate_fn: Callable[..., Any] | None = None) -> dict[str, Any]:
+              simulate_fn: Callable[..., Any] | None = None, figures: bool | None = None,
+              status: Callable[[str], None] | None = None) -> dict[str, Any]:
     """Runs scenarios x planners x seeds 0..seeds-1 (``quick``: one seed and no GIF), writes
-    the report and figures, and returns {"rows", "table_md", "files", "metrics"}.
+    the report and figures, and returns {"rows", "table_md", "files", "metrics", "meta"}.
+
+    ``figures`` None draws them when matplotlib is installed (the ``plot`` extra); without it
+    the tables and JSON are still written. ``status(message)`` receives a line per figure
+    step (the GIF per quarter of its frames), so a caller can show progress after the runs.
+    The report's meta separates ``simulation_wall_time_s`` (the runs) from
+    ``figures_wall_time_s``.
 
     Raises:
         ReproduceError: any run failed (nothing is averaged over partial results).
@@ -79,11 +94,18 @@ def reproduce(out_dir: str | Path = "results", seeds: int = 10, quick: bool = Fa
     metrics = [o["metrics"] for o in outs]
     results = {(o["task"]["scenario"], o["task"]["planner"]): o["result"] for o in outs
                if o["result"] is not None}
+    t1 = time.perf_counter()
+    if figures is None:
+        figures = have("plot")
+    files: list[Path] = []
+    if figures:
+        gif_key = (scenarios[-1], "uavf") if gif and not quick else None
+        files += _figures(out, results, scenarios, planners, gif_key, gif_frames,
+                          status or (lambda _msg: None))
     meta = {"seeds": n_seeds, "planners": ", ".join(planners),
-            "wall_time_s": round(time.perf_counter() - t0, 1)}
-    files = list(write_report(out, metrics, meta).values())
-    gif_key = (scenarios[-1], "uavf") if gif and not quick else None
-    files += _figures(out, results, scenarios, planners, gif_key, gif_frames)
+            "simulation_wall_time_s": round(t1 - t0, 1),
+            "figures_wall_time_s": round(time.perf_counter() - t1, 1) if figures else "skipped"}
+    files = list(write_report(out, metrics, meta).values()) + files
     rows = aggregate(metrics)
     return {"rows": rows, "table_md": render_markdown(rows, meta), "files": files,
-            "metrics": metrics}
+            "metrics": metrics, "meta": meta}
