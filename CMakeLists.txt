@@ -5,6 +5,10 @@ option(UVSWARM_BUILD_PYTHON "Build the pybind11 extension uvswarm._core" ON)
 option(UVSWARM_BUILD_TESTS "Build the C++ test executables (ctest)" OFF)
 option(UVSWARM_BUILD_BENCH "Build the C++ micro-benchmarks" OFF)
 option(UVSWARM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# pybind11 links the module with -flto by default. The bindings are thin wrappers over the
+# static core (compiled without LTO), so LTO buys nothing measurable at run time but costs a
+# serial link of minutes on a 2-core machine (README "Install time"): off unless asked for.
+option(UVSWARM_LTO "Link the Python module with LTO (pybind11's default)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -40,6 +44,14 @@ endif()
 
 if(UVSWARM_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  if(NOT UVSWARM_LTO AND NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)  # pybind11_add_module then adds no -flto
+  endif()
+  # A kept build tree (make's build/wheel) may cache the pybind11 of an earlier isolated
+  # build environment that pip has deleted since: look it up again.
+  if(pybind11_DIR AND NOT EXISTS "${pybind11_DIR}")
+    unset(pybind11_DIR CACHE)
+  endif()
   if(NOT pybind11_DIR)
     execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir
                     OUTPUT_VARIABLE pybind11_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)

@@ -93,7 +93,12 @@ def test_run_writes_npz_metrics_and_png(tmp_path, capsys, fake_sim_module):
     assert "scenario1 / vfh_star / seed 2" in capsys.readouterr().out
     assert main(["plot", str(out / "result.npz"), "--out", str(tmp_path / "p")]) == 0
     assert sorted(p.name for p in (tmp_path / "p").iterdir()) == [
-        "result_separation.png", "result_trajectories.png", "result_ukf.png"]
+        "separation.png", "trajectories.png", "ukf.png"]
+    # plotting in place regenerates run's trajectories.png instead of writing a copy of it
+    assert main(["plot", str(out)]) == 0
+    pngs = sorted(out.glob("*.png"))
+    assert [p.name for p in pngs] == ["separation.png", "trajectories.png", "ukf.png"]
+    assert len({p.read_bytes() for p in pngs}) == 3
 
 
 def test_run_from_toml_path(tmp_path, fake_sim_module):
@@ -139,7 +144,7 @@ def test_plot_saved_result_with_gif(tmp_path):
     r = fake_simulate(builtins.get("head_on"), "uavf", 0)
     f = save_npz(r, tmp_path / "h.npz")
     assert main(["plot", str(f), "--gif"]) == 0
-    assert (tmp_path / "h.gif").stat().st_size > 0
+    assert (tmp_path / "h_replay.gif").stat().st_size > 0
 
 
 def test_list_into_a_closed_pipe_is_not_an_error():

@@ -14,11 +14,12 @@ import os
 import sys
 import time
 import traceback
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 
 from .optional import have, missing_note
-from .scenario_check import ScenarioError, known_planners
+from .scenario_check import ScenarioError, ScenarioWarning, known_planners
 
 log = logging.getLogger("uvswarm")
 
@@ -264,8 +265,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     a = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO if a.verbose else logging.WARNING,
                         format="%(levelname)s %(name)s: %(message)s")
+    def show_warning(message, category, *args, **kwargs) -> None:  # noqa: ANN001
+        text = str(message) if issubclass(category, ScenarioWarning) else \
+            f"{category.__name__}: {message}"
+        print(f"uvswarm {a.command}: warning: {text}", file=sys.stderr)
+
     try:
-        return int(a.func(a))
+        with warnings.catch_warnings():
+            warnings.showwarning = show_warning
+            return int(a.func(a))
     except (UserError, ScenarioError) as exc:
         print(f"uvswarm {a.command}: error: {exc}", file=sys.stderr)
         return 2

@@ -7,6 +7,7 @@ raises :class:`ScenarioError` naming the key path and the allowed range; nothing
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 from typing import Callable, Optional
 
@@ -34,6 +35,10 @@ class ScenarioError(ValueError):
         super().__init__(text)
 
 
+class ScenarioWarning(UserWarning):
+    """A valid but suspicious scenario value (e.g. an angle that looks like degrees)."""
+
+
 class _Checker:
     def __init__(self, source: str, locate: Locate) -> None:
         self.source = source
@@ -42,6 +47,12 @@ class _Checker:
     def fail(self, key: str, message: str) -> ScenarioError:
         line = self.locate(key) if self.locate else None
         return ScenarioError(message, source=self.source, key=key, line=line)
+
+    def warn(self, key: str, message: str) -> None:
+        """A suspicious but valid value: a :class:`ScenarioWarning` reading like an error."""
+        line = self.locate(key) if self.locate else None
+        warnings.warn(ScenarioWarning(str(ScenarioError(message, source=self.source, key=key,
+                                                        line=line))), stacklevel=4)
 
     def finite(self, value: float, key: str) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -76,8 +87,16 @@ def _check_settings(c: _Checker, sc: Scenario) -> None:
     c.range(sc.horizon_s, "horizon_s", sc.dt_s, 60.0, unit=" s (at least dt_s)")
     f = sc.fence
     c.range(f.R1_m, "fence.R1_m", 0.0, lo_open=True, unit=" m")
-    c.range(f.R2_m, "fence.R2_m", f.R1_m, lo_open=True, unit=" m (R1 < R2 < R3)")
-    c.range(f.R3_m, "fence.R3_m", f.R2_m, lo_open=True, unit=" m (R1 < R2 < R3)")
+    # An order violation is reported on the smaller radius' line (the key that broke it
+    # first in reading order), naming the other one.
+    c.range(f.R2_m, "fence.R2_m", 0.0, lo_open=True, unit=" m")
+    c.range(f.R3_m, "fence.R3_m", 0.0, lo_open=True, unit=" m")
+    if f.R1_m >= f.R2_m:
+        raise c.fail("fence.R1_m", f"must be below fence.R2_m = {f.R2_m:g} m "
+                     f"(R1 < R2 < R3; got R1 = {f.R1_m:g} m)")
+    if f.R2_m >= f.R3_m:
+        raise c.fail("fence.R2_m", f"must be below fence.R3_m = {f.R3_m:g} m "
+                     f"(R1 < R2 < R3; got R2 = {f.R2_m:g} m)")
     lim = sc.limits
     c.range(lim.v_min_mps, "limits.v_min_mps", 0.0, unit=" m/s")
     c.range(lim.v_max_mps, "limits.v_max_mps", lim.v_min_mps, lo_open=True,
@@ -116,7 +135,10 @@ def _check_drones(c: _Checker, sc: Scenario) -> None:
         seen[d.id] = i
         s = c.point(d.start_m, f"{key}.start_m")
         g = c.point(d.goal_m, f"{key}.goal_m")
-        c.finite(d.heading_rad, f"{key}.heading_rad")
+        heading = c.finite(d.heading_rad, f"{key}.heading_rad")
+        if abs(heading) > 2.0 * math.pi:
+            c.warn(f"{key}.heading_rad", f"{heading:g} lies outside [-2π, 2π]: angles are in "
+                   f"radians (degrees by mistake? {heading:g}° = {math.radians(heading):.4g} rad)")
         c.range(d.speed_mps, f"{key}.speed_mps", lim.v_min_mps, lim.v_max_mps,
                 unit=" m/s (limits.v_min_mps..v_max_mps)")
         c.range(d.radius_m, f"{key}.radius_m", 0.0, lo_open=True, unit=" m")
