@@ -136,3 +136,10 @@ def test_npz_rejects_foreign_files(tmp_path):
     (tmp_path / "y.npz").write_text("hello")
     with pytest.raises(ValueError, match="not a readable .npz"):
         load_npz(tmp_path / "y.npz")
+
+
+def test_table_defines_near_miss_and_plan_time(s1_metrics):
+    md = render_markdown(aggregate(s1_metrics), {"seeds": 3})
+    head = md[:md.index("| Planner |")]  # defined before the first table
+    assert "*near miss*" in head and "safety margin" in head and "below 0" in head
+    assert "thread CPU time" in head

@@ -18,6 +18,7 @@
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/sensing.hpp"
 #include "uvswarm/spatial_index.hpp"
+#include "uvswarm/thread_clock.hpp"
 #include "uvswarm/track_manager.hpp"
 #include "contact_monitor.hpp"
 #include "worker_pool.hpp"
@@ -327,10 +328,9 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   in.neighbours = &a.tracks_out;
   in.obstacles = &cfg.obstacles;
   in.limits = cfg.limits;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0_us = thread_cpu_time_us();  // CPU, not wall: preemption is not planning
   const PlanOutput out = planner->plan(in, a.memory);
-  const auto t1 = std::chrono::steady_clock::now();
-  a.plan_time_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  a.plan_time_us = thread_cpu_time_us() - t0_us;
   a.v_cmd_mps = out.v_cmd_mps;
   a.omega_cmd_radps = out.omega_cmd_radps;
   a.status = static_cast<std::int8_t>(out.status);

@@ -39,6 +39,15 @@ SEED_UKF: dict[str, tuple[float, float, float]] = {
     "scenario2": (2.71, 0.57, 0.069),
 }
 
+#: Column definitions printed under the table header (table.md is read without the code).
+DEFINITIONS = (
+    "*Min gap* = smallest surface gap between two flying drones (centre distance minus both "
+    "radii). An *encounter* is a contiguous interval during which a pair's gap stays below the "
+    "scenario's safety margin (0.5 m in the seed scenarios); it is a *collision* when its "
+    "smallest gap is below 0, else a *near miss* (columns count encounters over all runs). "
+    "*Plan time* = thread CPU time of one planner call (preemption by other processes not "
+    "counted): mean and p95 over each run's calls, averaged over runs; max over all runs.")
+
 #: Relative difference below which two means count as equal in claim checks (float noise).
 REL_TOL = 1e-6
 
@@ -253,6 +262,7 @@ def render_markdown(rows: Sequence[dict[str, Any]], meta: Mapping[str, Any] | No
     out += [("Columns marked *seed* are the paper's printed numbers, typed in for reference; "
              "all other numbers are computed from our runs (mean ± sample std over seeds). Path "
              "length = sum over drones; travel time = makespan (last arrival)."), ""]
+    out += [DEFINITIONS, ""]
     imp = improvements(rows)
     for sc in sorted({r["scenario"] for r in rows}):
         mine = [r for r in rows if r["scenario"] == sc]

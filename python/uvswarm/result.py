@@ -70,7 +70,8 @@ class Result:
         status: (T, N) int8 PlanStatus of the decision at t (0 ok, 1 no feasible candidate,
             2 emergency stop, 3 goal reached), -1 when no decision (arrived, non-cooperative,
             final sample).
-        plan_time_us: (T, N) wall time of the planner call [µs], NaN when not planning.
+        plan_time_us: (T, N) thread CPU time of the planner call [µs] (not wall time, so
+            preemption by other processes does not count), NaN when not planning.
         active: (T, N) bool, True until the drone has arrived (arrived drones land and leave
             the sensing picture).
         arrived_s: (N,) arrival time [s], NaN = never.

@@ -58,7 +58,7 @@ struct SimResult {
   std::vector<double> omega_radps;   ///< (T, N) turn rate at t (same convention)
   std::vector<std::int8_t> threat;   ///< (T, N) max ThreatState over neighbours at t
   std::vector<std::int8_t> status;   ///< (T, N) PlanStatus of the decision at t (-1: none)
-  std::vector<double> plan_time_us;  ///< (T, N) wall time of plan() at t, NaN if no decision
+  std::vector<double> plan_time_us;  ///< (T, N) thread CPU time of plan() [µs], NaN = none
   std::vector<std::uint8_t> active;  ///< (T, N) 1 while not yet arrived
   std::vector<double> arrived_s;     ///< (N) arrival time, NaN = never
   std::vector<SimEvent> events;      ///< sorted by (t, drone, other, kind)
