@@ -5,7 +5,6 @@ over every recorded horizon, and a GIF with axes, legend and trails that outlive
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 import pytest
