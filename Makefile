@@ -1,12 +1,26 @@
 # uvswarm — two entry points: `make reproduce` (install everything, run the paper reproduction)
 # and `make test` (install everything, run ctest and pytest).
+#
+# One CMake build: the wheel is built by pip (isolated scikit-build-core build) in the kept
+# directory $(BUILD); `make test` configures the same tree with UVSWARM_BUILD_TESTS=ON, so the
+# ctest executables reuse the core objects the module was built from (no second build), and
+# ctest runs in that directory. ccache is used when installed. Progress is printed while
+# building (the full log is in $(BUILD)-pip.log).
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
-BUILD  ?= build/ctest
+BUILD  ?= build/wheel
 JOBS   ?= $(shell nproc)
+CCACHE := $(shell command -v ccache 2>/dev/null)
+EXTRAS ?= test,plot,progress,campaign
+# pyrvo (RVO2, the oracle of the ORCA tests) without its unused heavy dependency: --no-deps.
+PYRVO  := "pyrvo>=0.4.3,<0.5"
 
-.PHONY: all deps venv install install-dev reproduce safety test ctest pytest bench clean sanitize tsan
+SKBUILD := -Cbuild-dir=$(BUILD) $(if $(CCACHE),-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
+PIP     := CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) bash scripts/pip-install.sh $(PY) $(BUILD)-pip.log
+
+.PHONY: all deps venv install install-tests install-dev reproduce safety test ctest pytest bench clean \
+        sanitize tsan
 
 all: install
 
@@ -20,38 +34,33 @@ $(VENV)/bin/python:
 venv: $(VENV)/bin/python
 
 # The way users install it: isolated build of the wheel (scikit-build-core + pybind11).
-# pyrvo (RVO2 oracle of the ORCA tests) without its unused heavy dependency: --no-deps.
-PYRVO := "pyrvo>=0.4.3,<0.5"
-
 install: deps venv
-	$(PY) -m pip install -q ".[test,plot,progress,campaign]"
+	$(PIP) $(SKBUILD) ".[$(EXTRAS)]"
+	$(PY) -m pip install -q --no-deps $(PYRVO)
+
+# The same install, with the ctest executables built in the same tree.
+install-tests: deps venv
+	$(PIP) $(SKBUILD) -Ccmake.define.UVSWARM_BUILD_TESTS=ON ".[$(EXTRAS)]"
 	$(PY) -m pip install -q --no-deps $(PYRVO)
 
 # Fast edit-compile loop for developers.
 install-dev: deps venv
-	$(PY) -m pip install -q scikit-build-core pybind11 ninja ".[test,plot,progress,campaign]"
+	$(PY) -m pip install -q scikit-build-core pybind11 ninja ".[$(EXTRAS)]"
 	$(PY) -m pip install -q --no-build-isolation -e .
 	$(PY) -m pip install -q --no-deps $(PYRVO)
 
 reproduce: install
 	$(VENV)/bin/uvswarm reproduce --out results
+	@echo "uvswarm is installed in $(VENV): run $(VENV)/bin/uvswarm, or 'source $(VENV)/bin/activate' first"
 
 # The safety campaign of issue 9 (resumable: rerun after an interruption; see README).
 safety: install
 	$(VENV)/bin/uvswarm campaign --spec safety --out results/safety --backend dask
 
-ctest: deps venv
-	$(PY) -m pip install -q pybind11
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release \
-	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF
-	cmake --build $(BUILD) -j $(JOBS)
-	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j $(JOBS)
-
 # Sanitizer runs (a CI step, not part of `make test`: the instrumented build of every ctest
 # executable takes several minutes on 2 cores). ASan + UBSan incl. float-cast-overflow over the
 # whole ctest suite; ThreadSanitizer over the multi-threaded simulator test.
 sanitize: deps venv
-	$(PY) -m pip install -q pybind11
 	cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF -DUVSWARM_SANITIZE=ON
 	cmake --build build/asan -j $(JOBS)
@@ -59,15 +68,17 @@ sanitize: deps venv
 	      ctest --test-dir build/asan --output-on-failure --no-tests=error -j $(JOBS)
 
 tsan: deps venv
-	$(PY) -m pip install -q pybind11
 	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF -DUVSWARM_SANITIZE_THREAD=ON
 	cmake --build build/tsan -j $(JOBS) --target test_simulator
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	      ctest --test-dir build/tsan -R '^test_simulator$$' --output-on-failure --no-tests=error
 
-pytest: install
-	$(PY) -m pytest -q tests
+ctest: install-tests
+	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j $(JOBS)
+
+pytest: install-tests
+	$(PY) -m pytest -q --durations=15 tests
 
 test: ctest pytest
 
