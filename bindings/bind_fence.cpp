@@ -55,11 +55,23 @@ void bind_fence(py::module_& m) {
       .def_readonly("since_s", &LinkStateMachine::since_s)
       .def("update", &LinkStateMachine::update, py::arg("zone"), py::arg("t_s"), py::arg("params"))
       .def("can_exchange", &LinkStateMachine::can_exchange, py::arg("zone"));
+  py::class_<Intent> in(m, "Intent",
+                        "Announced motion primitive: speed v, turn rate omega for turn_s from t_s, "
+                        "then straight.");
+  uvswarm_py::def_kwargs_init(in);
+  in.def_readwrite("t_s", &Intent::t_s)
+      .def_readwrite("v_mps", &Intent::v_mps)
+      .def_readwrite("omega_radps", &Intent::omega_radps)
+      .def_readwrite("turn_s", &Intent::turn_s)
+      .def("validate", &Intent::validate);
   py::class_<StateMessage> sm(m, "StateMessage", "Timestamped motion state broadcast over lambda2.");
   uvswarm_py::def_kwargs_init(sm);
   sm.def_readwrite("sender_id", &StateMessage::sender_id)
       .def_readwrite("timestamp_s", &StateMessage::timestamp_s)
       .def_readwrite("p_m", &StateMessage::p_m)
       .def_readwrite("v_mps", &StateMessage::v_mps)
-      .def_readwrite("a_mps2", &StateMessage::a_mps2);
+      .def_readwrite("a_mps2", &StateMessage::a_mps2)
+      .def_readwrite("has_intent", &StateMessage::has_intent)
+      .def_readwrite("heading_rad", &StateMessage::heading_rad)
+      .def_readwrite("intent", &StateMessage::intent);
 }

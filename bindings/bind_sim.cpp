@@ -140,6 +140,7 @@ SimConfig parse_config(const py::dict& d) {
   top.get("threat_sigma_scale", c.threat_sigma_scale);
   top.get("threat_self_turning", c.threat_self_turning);
   top.get("planner", c.planner);
+  top.get("predictor", c.predictor);
   top.get("planner_params", c.planner_params);
   top.get("seed", c.seed);
   top.get("threads", c.threads);
@@ -182,6 +183,16 @@ SimConfig parse_config(const py::dict& d) {
     s.get("msg_pos_sigma_m", c.tracking.msg_pos_sigma_m);
     s.get("msg_vel_sigma_mps", c.tracking.msg_vel_sigma_mps);
     s.get("max_msg_age_s", c.tracking.max_msg_age_s);
+    s.get("ct_q_jerk", c.tracking.ct_q_jerk);
+    s.get("q_omega", c.tracking.q_omega);
+    s.get("init_omega_sigma_radps", c.tracking.init_omega_sigma_radps);
+    s.get("sojourn_ca_s", c.tracking.sojourn_ca_s);
+    s.get("sojourn_ct_s", c.tracking.sojourn_ct_s);
+  });
+  section(top, "intent", [&](Section& s) {
+    s.get("max_age_s", c.intent.max_age_s);
+    s.get("pos_sigma_m", c.intent.pos_sigma_m);
+    s.get("q_dev_m2ps3", c.intent.q_dev_m2ps3);
   });
   top.finish();
   return c;

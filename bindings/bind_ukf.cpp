@@ -223,6 +223,23 @@ void bind_tracks(py::module_& m) {
       .def_readwrite("msg_pos_sigma_m", &TrackManagerParams::msg_pos_sigma_m)
       .def_readwrite("msg_vel_sigma_mps", &TrackManagerParams::msg_vel_sigma_mps)
       .def_readwrite("max_msg_age_s", &TrackManagerParams::max_msg_age_s)
+      .def_property(
+          "model",
+          [](const TrackManagerParams& p) {
+            return std::string(p.model == TrackModel::CA ? "ca" : p.model == TrackModel::CT ? "ct" : "imm");
+          },
+          [](TrackManagerParams& p, const std::string& s) {
+            if (s == "ca") p.model = TrackModel::CA;
+            else if (s == "ct") p.model = TrackModel::CT;
+            else if (s == "imm") p.model = TrackModel::IMM;
+            else throw std::invalid_argument("model = '" + s + "' (allowed: 'ca', 'ct', 'imm')");
+          },
+          "track model: 'ca' (default), 'ct' or 'imm' (CA + CT)")
+      .def_readwrite("ct_q_jerk", &TrackManagerParams::ct_q_jerk)
+      .def_readwrite("q_omega", &TrackManagerParams::q_omega)
+      .def_readwrite("init_omega_sigma_radps", &TrackManagerParams::init_omega_sigma_radps)
+      .def_readwrite("sojourn_ca_s", &TrackManagerParams::sojourn_ca_s)
+      .def_readwrite("sojourn_ct_s", &TrackManagerParams::sojourn_ct_s)
       .def("validate", &TrackManagerParams::validate);
 
   using RB = RangeBearingMeasurement;
@@ -292,6 +309,18 @@ void bind_tracks(py::module_& m) {
       .def("estimate", &TM::estimate, py::arg("id"), py::arg("t_s"))
       .def("predict_trajectory", &TM::predict_trajectory, py::arg("id"), py::arg("t_s"),
            py::arg("horizon_s"), py::arg("dt_s"))
+      .def("mode_probabilities", &TM::mode_probabilities, py::arg("id"),
+           "IMM mode probabilities [CA, CT] of a track ([1.0] for CT, [] for CA).")
+      .def("intent", [](const TM& tm, int id) -> py::object {
+             const AnnouncedIntent* a = tm.intent(id);
+             if (!a) return py::none();
+             py::dict d;
+             d["t_msg_s"] = a->t_msg_s;
+             d["p_m"] = to_numpy(a->p_m, true);
+             d["heading_rad"] = a->heading_rad;
+             d["intent"] = a->intent;
+             return d;
+           }, py::arg("id"), "The latest accepted intent of id (dict) or None.")
       .def_property_readonly("rejected_count", &TM::rejected_count)
       .def_property_readonly("reprocessed_count", &TM::reprocessed_count)
       .def_property_readonly("params", &TM::params);

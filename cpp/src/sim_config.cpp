@@ -8,6 +8,7 @@
 
 #include "uvswarm/check.hpp"
 #include "uvswarm/planner.hpp"
+#include "uvswarm/predictor.hpp"
 
 namespace uvswarm {
 namespace {
@@ -72,6 +73,8 @@ void SimConfig::validate() const {
   with_prefix("threat", [&] { threat.validate(); });
   with_prefix("link", [&] { link.validate(); });
   with_prefix("tracking", [&] { tracking.validate(); });
+  (void)parse_predictor(predictor);
+  with_prefix("intent", [&] { intent.validate(); });
   check_nonnegative("comms.latency_s", comms.latency_s);
   check_range("comms.loss_prob", comms.loss_prob, 0.0, 1.0);
   with_prefix("sensing.channels", [&] { sensing.channels.validate(); });

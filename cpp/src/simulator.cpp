@@ -15,7 +15,9 @@
 #include "uvswarm/check.hpp"
 #include "uvswarm/fence.hpp"
 #include "uvswarm/planner.hpp"
+#include "uvswarm/intent.hpp"
 #include "uvswarm/prediction.hpp"
+#include "uvswarm/predictor.hpp"
 #include "uvswarm/sensing.hpp"
 #include "uvswarm/spatial_index.hpp"
 #include "uvswarm/track_manager.hpp"
@@ -72,6 +74,7 @@ struct Agent {
   std::vector<std::deque<PendingPrediction>> pending;
   // Phase-1 outputs.
   double v_cmd_mps = 0.0, omega_cmd_radps = 0.0;
+  double chosen_direction_rad = 0.0;  ///< the planner's direction (intent turn duration)
   std::int8_t status = -1;
   std::int8_t max_threat = 0;
   double plan_time_us = kNaN;
@@ -127,6 +130,11 @@ struct Simulator::Impl {
   std::unordered_map<int, std::size_t> index_of;  ///< drone id -> config index
   std::vector<std::size_t> by_id;                 ///< config indices sorted by drone id
   std::vector<int> horizon_steps;
+  Predictor predictor = Predictor::CA;
+  /// Per drone: the primitive it flies since its last decision (written in phase 2, read by
+  /// the next step's phase 1 when its state message is sent); has_intent false until then.
+  std::vector<Intent> intent_now;
+  std::vector<std::uint8_t> has_intent;
   SimResult rec;
   bool finalised = false;  ///< run() has appended the final sample
   std::chrono::steady_clock::time_point wall_start;
@@ -140,6 +148,7 @@ struct Simulator::Impl {
   void assess_and_plan(std::size_t i, Agent& a);
   void noncooperative_command(std::size_t i, Agent& a);
   void check_horizon_predictions(std::size_t i, Agent& a);
+  PredictedTrajectory predict_neighbour(const Agent& a, int id, double t_s) const;
   void phase2(std::size_t i);
   void record_sample(bool with_decisions);
   void merge_events();
@@ -158,13 +167,18 @@ void Simulator::Impl::init() {
   positions.resize(n);
   active.assign(n, 1);
   agents.reserve(n);
+  predictor = parse_predictor(cfg.predictor);
+  TrackManagerParams tp = cfg.tracking;
+  tp.model = track_model_for(predictor);
+  intent_now.assign(n, Intent{});
+  has_intent.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const DroneConfig& d = cfg.drones[i];
     state[i].p_m = d.start_m;
     state[i].heading_rad = d.heading0_rad;
     state[i].v_mps = d.v0_mps;
     state[i].omega_radps = 0.0;
-    agents.emplace_back(cfg.tracking);
+    agents.emplace_back(tp);
     index_of[d.id] = i;
     by_id.push_back(i);
   }
@@ -228,6 +242,9 @@ void Simulator::Impl::sense(std::size_t i, Agent& a, std::mt19937_64& rng) {
     m.msg.p_m = state[j].p_m;
     m.msg.v_mps = state[j].velocity();
     m.msg.a_mps2 = accel_mps2[j];
+    m.msg.has_intent = has_intent[j] != 0;
+    m.msg.heading_rad = state[j].heading_rad;
+    m.msg.intent = intent_now[j];
     a.inbox.push_back(m);
   }
   // Links of neighbours not sensed this step see them out of range (and time out).
@@ -268,6 +285,19 @@ void Simulator::Impl::check_horizon_predictions(std::size_t i, Agent& a) {
   }
 }
 
+/// Neighbour id's trajectory over the horizon: along its announced primitive while the intent
+/// is fresh (predictor "intent"), else from its track's model.
+PredictedTrajectory Simulator::Impl::predict_neighbour(const Agent& a, int id, double t_s) const {
+  if (predictor == Predictor::Intent) {
+    const AnnouncedIntent* ai = a.tracks.intent(id);
+    if (ai && t_s - ai->t_msg_s <= cfg.intent.max_age_s + 1e-9 * cfg.dt_s && t_s >= ai->t_msg_s) {
+      return predict_along_intent(ai->p_m, ai->heading_rad, ai->t_msg_s, ai->intent, cfg.intent,
+                                  t_s, cfg.horizon_s, cfg.dt_s);
+    }
+  }
+  return a.tracks.predict_trajectory(id, t_s, cfg.horizon_s, cfg.dt_s);
+}
+
 /// Tracks -> NeighbourTrack list with predictions and threat states -> one planner decision.
 void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   const double t_s = t();
@@ -287,7 +317,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     nt.a_mps2 = est.a_mps2();
     nt.pos_cov_m2 = est.P.block<2, 2>(0, 0);
     nt.radius_m = cfg.drones[j].radius_m;
-    nt.prediction = a.tracks.predict_trajectory(id, t_s, cfg.horizon_s, cfg.dt_s);
+    nt.prediction = predict_neighbour(a, id, t_s);
     const ClosestApproach ca = closest_approach(self_pred, nt.prediction, cfg.threat_sigma_scale);
     auto prev = a.threats.find(id);
     const ThreatState before = prev == a.threats.end() ? ThreatState::Safe : prev->second;
@@ -333,6 +363,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   a.plan_time_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
   a.v_cmd_mps = out.v_cmd_mps;
   a.omega_cmd_radps = out.omega_cmd_radps;
+  a.chosen_direction_rad = out.diag.chosen_direction_rad;
   a.status = static_cast<std::int8_t>(out.status);
   if (out.diag.replanned) {
     a.events.push_back(SimEvent{t_s, cfg.drones[i].id, -1, EventKind::Replan, 1.0});
@@ -385,6 +416,12 @@ void Simulator::Impl::phase2(std::size_t i) {
   DroneState next = arc_step(state[i], v, w, cfg.dt_s);
   next.v_mps = v;
   next.omega_radps = w;
+  if (cfg.drones[i].cooperative) {  // the primitive it now flies, announced from the next step
+    intent_now[i] = Intent{t(), v, w,
+                           turn_duration_s(a.chosen_direction_rad, state[i].heading_rad, w,
+                                           cfg.horizon_s)};
+    has_intent[i] = 1;
+  }
   accel_mps2[i] = (next.velocity() - vel0) / cfg.dt_s;
   state[i] = next;
   const double t_next = (k + 1) * cfg.dt_s;

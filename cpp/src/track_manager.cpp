@@ -14,6 +14,7 @@
 
 #include "uvswarm/ca_model.hpp"
 #include "uvswarm/check.hpp"
+#include "uvswarm/imm_tracker.hpp"
 
 namespace uvswarm {
 
@@ -25,14 +26,23 @@ void TrackManagerParams::validate() const {
   check_positive("msg_pos_sigma_m", msg_pos_sigma_m);
   check_positive("msg_vel_sigma_mps", msg_vel_sigma_mps);
   check_nonnegative("max_msg_age_s", max_msg_age_s);
+  UVSWARM_CHECK(model == TrackModel::CA || model == TrackModel::CT || model == TrackModel::IMM,
+                "model = " << int(model) << " (allowed: CA, CT, IMM)");
+  check_positive("ct_q_jerk", ct_q_jerk);
+  check_positive("q_omega", q_omega);
+  check_positive("init_omega_sigma_radps", init_omega_sigma_radps);
+  check_positive("sojourn_ca_s", sojourn_ca_s);
+  check_positive("sojourn_ct_s", sojourn_ct_s);
 }
 
 struct TrackManager::Impl {
   enum Kind { kRangeBearing = 0, kRange = 1, kState = 2 };
 
   /// Predict e to m.t_s (>= e.t_s) and apply m. Pure: returns the new estimate.
-  static TrackEstimate apply(const TrackEstimate& e, const Buffered& m, double q_jerk) {
-    CaUkf2 f(e.x, e.P, q_jerk, 0.1);
+  static TrackEstimate apply(const TrackEstimate& e, const Buffered& m,
+                             const TrackManagerParams& p) {
+    if (!e.turn.empty()) return apply_turn(e, m, p);
+    CaUkf2 f(e.x, e.P, p.q_jerk, 0.1);
     f.predict(std::max(0.0, m.t_s - e.t_s));
     if (m.kind == kRangeBearing) {
       const Mat2 R = Vec2(m.sigma(0) * m.sigma(0), m.sigma(1) * m.sigma(1)).asDiagonal();
@@ -48,6 +58,29 @@ struct TrackManager::Impl {
     out.x = f.x();
     out.P = f.P();
     return out;
+  }
+
+  /// The CT / IMM variant of apply (common state, imm_tracker.hpp).
+  static TrackEstimate apply_turn(const TrackEstimate& e, const Buffered& m,
+                                  const TrackManagerParams& p) {
+    TrackEstimate out = e;
+    turn_track_predict(out.turn, std::max(0.0, m.t_s - e.t_s), p);
+    if (m.kind == kRangeBearing) {
+      turn_track_update_range_bearing(out.turn, m.z.head<2>(), m.sigma.head<2>(), m.observer_p_m);
+    } else if (m.kind == kRange) {
+      turn_track_update_range(out.turn, m.z(0), m.sigma(0), m.observer_p_m);
+    } else {
+      turn_track_update_state(out.turn, m.z, m.sigma);
+    }
+    out.t_s = m.t_s;
+    sync(out);
+    return out;
+  }
+
+  /// x, P of a CT / IMM track from its combined common state.
+  static void sync(TrackEstimate& e) {
+    e.x = e.turn.mean().head<6>();
+    e.P = symmetrised(Mat6(e.turn.cov().topLeftCorner<6, 6>()));
   }
 
   /// A new track from its first measurement (range-only cannot start one).
@@ -71,6 +104,7 @@ struct TrackManager::Impl {
       e.x.segment<2>(4) = m.msg_a_mps2;
     }
     e.P.block<2, 2>(4, 4) = Mat2::Identity() * p.init_acc_sigma_mps2 * p.init_acc_sigma_mps2;
+    if (p.model != TrackModel::CA) e.turn = turn_track_initialise(e.x, e.P, p);
     return e;
   }
 
@@ -91,7 +125,7 @@ struct TrackManager::Impl {
     const TrackEstimate& cur = it->second;
     if (m.t_s >= cur.t_s) {
       Buffered b = m;
-      b.post = apply(cur, m, tm.params_.q_jerk);  // may throw: nothing committed yet
+      b.post = apply(cur, m, tm.params_);  // may throw: nothing committed yet
       h.entries.push_back(b);
       it->second = b.post;
     } else if (m.t_s >= cur.t_s - tm.params_.max_msg_age_s && m.t_s >= h.anchor.t_s) {
@@ -119,11 +153,11 @@ struct TrackManager::Impl {
     redo.reserve(h.entries.size() - k + 1);
     TrackEstimate e = (k == 0) ? h.anchor : h.entries[k - 1].post;
     Buffered b = m;
-    b.post = e = apply(e, b, tm.params_.q_jerk);
+    b.post = e = apply(e, b, tm.params_);
     redo.push_back(b);
     for (std::size_t i = k; i < h.entries.size(); ++i) {
       Buffered r = h.entries[i];
-      r.post = e = apply(e, r, tm.params_.q_jerk);
+      r.post = e = apply(e, r, tm.params_);
       redo.push_back(r);
     }
     h.entries.resize(k);  // commit only after every step succeeded
@@ -133,11 +167,18 @@ struct TrackManager::Impl {
   }
 
   /// Exact CA prediction of e to t (the UT is exact for this linear model).
-  static TrackEstimate predict(const TrackEstimate& e, double t_s, double q_jerk) {
+  static TrackEstimate predict(const TrackEstimate& e, double t_s, double q_jerk,
+                               const TrackManagerParams& p) {
     using M = ConstantAccelerationModel<2>;
     const double dt = t_s - e.t_s;
     TrackEstimate out = e;
     if (dt <= 0.0) return out;
+    if (!e.turn.empty()) {
+      turn_track_predict(out.turn, dt, p);
+      out.t_s = t_s;
+      sync(out);
+      return out;
+    }
     const Mat6 F = M::Phi(dt);
     out.t_s = t_s;
     out.x = F * e.x;
@@ -202,7 +243,25 @@ void TrackManager::update_state_message(const StateMessage& msg) {
   m.sigma << params_.msg_pos_sigma_m, params_.msg_pos_sigma_m, params_.msg_vel_sigma_mps,
       params_.msg_vel_sigma_mps;
   m.msg_a_mps2 = msg.a_mps2;  // only read when the message starts a track
+  if (msg.has_intent) {
+    check_finite("heading_rad", msg.heading_rad);
+    msg.intent.validate();
+  }
+  const std::size_t rejected_before = rejected_;
   Impl::add(*this, msg.sender_id, m);
+  if (!msg.has_intent || rejected_ != rejected_before) return;
+  auto it = intents_.find(msg.sender_id);
+  if (it != intents_.end() && it->second.t_msg_s > msg.timestamp_s) return;  // keep the newest
+  intents_[msg.sender_id] = AnnouncedIntent{msg.timestamp_s, msg.p_m, msg.heading_rad, msg.intent};
+}
+
+const AnnouncedIntent* TrackManager::intent(int id) const {
+  const auto it = intents_.find(id);
+  return it == intents_.end() || !has(id) ? nullptr : &it->second;
+}
+
+std::vector<double> TrackManager::mode_probabilities(int id) const {
+  return Impl::get(*this, id).turn.mu;
 }
 
 void TrackManager::drop_stale(double t_s) {
@@ -211,6 +270,7 @@ void TrackManager::drop_stale(double t_s) {
     if (t_s - it->second > params_.timeout_s) {
       tracks_.erase(it->first);
       history_.erase(it->first);
+      intents_.erase(it->first);
       it = last_update_s_.erase(it);
     } else {
       ++it;
@@ -235,7 +295,7 @@ TrackEstimate TrackManager::estimate(int id, double t_s) const {
   UVSWARM_CHECK(t_s >= e.t_s - 1e-9, "t_s = " << t_s << " is before the track time " << e.t_s
                                               << " of id " << id
                                               << " (estimates are not retrodicted)");
-  return Impl::predict(e, t_s, params_.q_jerk);
+  return Impl::predict(e, t_s, params_.q_jerk, params_);
 }
 
 PredictedTrajectory TrackManager::predict_trajectory(int id, double t_s, double horizon_s,
@@ -243,6 +303,7 @@ PredictedTrajectory TrackManager::predict_trajectory(int id, double t_s, double 
   check_nonnegative("horizon_s", horizon_s);
   check_positive("dt_s", dt_s);
   TrackEstimate e = estimate(id, t_s);
+  if (!e.turn.empty()) return turn_track_trajectory(e.turn, params_, t_s, horizon_s, dt_s);
   const std::size_t n = std::size_t(std::floor(horizon_s / dt_s + 1e-9)) + 1;
   PredictedTrajectory tr;
   tr.t0_s = t_s;
@@ -250,7 +311,7 @@ PredictedTrajectory TrackManager::predict_trajectory(int id, double t_s, double 
   tr.mean_m.reserve(n);
   tr.cov_m2.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0) e = Impl::predict(e, t_s + double(k) * dt_s, params_.q_jerk);
+    if (k > 0) e = Impl::predict(e, t_s + double(k) * dt_s, params_.q_jerk, params_);
     tr.mean_m.push_back(e.p_m());
     tr.cov_m2.push_back(e.P.topLeftCorner<2, 2>());
   }

@@ -32,6 +32,17 @@ def _planner(name: str) -> str:
     return name
 
 
+def _predictor(name: str | None) -> dict:
+    """``{"predictor": name}`` for simulate(), {} for None; UserError for an unknown name."""
+    from .simulate import PREDICTORS
+
+    if name is None:
+        return {}
+    if name not in PREDICTORS:
+        raise UserError(f"unknown predictor {name!r}; known: {', '.join(PREDICTORS)}")
+    return {"predictor": name}
+
+
 def _plots():
     """The plotting module, or a UserError naming the missing optional dependency."""
     try:
@@ -51,10 +62,11 @@ def _cmd_run(a: argparse.Namespace) -> int:
 
     sc = resolve_scenario(a.scenario)
     _planner(a.planner)
+    pred = _predictor(a.predictor)
     plots = _plots()
     from .simulate import simulate
 
-    res = simulate(sc, planner=a.planner, seed=a.seed, threads=a.threads)
+    res = simulate(sc, planner=a.planner, seed=a.seed, threads=a.threads, **pred)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     m = compute_metrics(res)
@@ -74,8 +86,10 @@ def _cmd_run(a: argparse.Namespace) -> int:
 def _cmd_reproduce(a: argparse.Namespace) -> int:
     from .reproduce import reproduce
 
+    pred = _predictor(a.predictor)
     rep = reproduce(out_dir=a.out, seeds=a.seeds, quick=a.quick, backend=a.backend,
-                    n_workers=a.workers, gif=not a.no_gif, progress=not a.no_progress)
+                    n_workers=a.workers, gif=not a.no_gif, progress=not a.no_progress,
+                    predictor=pred.get("predictor"))
     print(rep["table_md"])
     print(f"wrote {len(rep['files'])} files to {a.out}/")
     return 0
@@ -162,6 +176,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--planner", default="uavf", help="uavf | vfh_plus | vfh_star")
     r.add_argument("--seed", type=int, default=0)
     r.add_argument("--threads", type=_positive_int, default=1)
+    r.add_argument("--predictor", default=None,
+                   help="ca | ct | imm | intent (default: the scenario's, else the library's)")
     r.add_argument("--out", default="run", help="output directory (default: run)")
     r.add_argument("--gif", action="store_true", help="also write an animated replay")
     r.set_defaults(func=_cmd_run)
@@ -173,6 +189,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--backend", default="processes", choices=("processes", "dask", "serial"))
     p.add_argument("--no-gif", action="store_true")
     p.add_argument("--no-progress", action="store_true")
+    p.add_argument("--predictor", default=None,
+                   help="predictor of the main table: ca | ct | imm | intent (default: library's)")
     p.set_defaults(func=_cmd_reproduce)
     li = sub.add_parser("list", help="built-in scenarios and planners with their parameters")
     li.set_defaults(func=_cmd_list)

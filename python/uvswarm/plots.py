@@ -235,3 +235,31 @@ def _save(fig, path: str | Path, dpi: int = 120) -> Path:
     fig.savefig(out, dpi=dpi)
     log.info("wrote %s", out)
     return out
+
+
+def plot_horizon_error_by_predictor(rows: Sequence[Any], path: str | Path) -> Path:
+    """Mean (line) and 95th-percentile (dashed) neighbour position error against the
+    prediction horizon, one colour per predictor, one panel per scenario.
+
+    ``rows``: :func:`uvswarm.prediction_report.prediction_rows` output."""
+    scen = sorted({r["scenario"] for r in rows})
+    fig = _figure(4.2 * max(1, len(scen)), 3.6)
+    axes = np.atleast_1d(fig.subplots(1, max(1, len(scen))))
+    colors = {"ca": "tab:gray", "ct": "tab:blue", "imm": "tab:green", "intent": "tab:red"}
+    for ax, sc in zip(axes, scen):
+        for r in (r for r in rows if r["scenario"] == sc):
+            hz = sorted(float(h) for h in r["horizons"])
+            if not hz:
+                continue
+            mean = [r["horizons"][str(h)]["mean_m"] for h in hz]
+            p95 = [r["horizons"][str(h)]["p95_m"] for h in hz]
+            col = colors.get(r["predictor"])
+            ax.plot(hz, mean, "o-", color=col, label=f"{r['predictor']} ({r['planner']})")
+            ax.plot(hz, p95, "--", color=col, linewidth=0.8)
+        ax.set_title(sc, fontsize=9)
+        ax.set_xlabel("prediction horizon [s]")
+        ax.set_ylabel("position error [m] (— mean, -- p95)")
+        ax.grid(True, linewidth=0.3)
+        if ax.lines:
+            ax.legend(fontsize=7)
+    return _save(fig, path)

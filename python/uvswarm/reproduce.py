@@ -16,6 +16,7 @@ from typing import Any
 
 from . import builtins
 from .campaign import Task, run_tasks
+from .prediction_report import PRED_HORIZONS_S, prediction_rows, render_prediction_table
 from .report import PLANNER_ORDER, aggregate, render_markdown, write_report
 from .scenario_io import save_scenario
 
@@ -52,9 +53,12 @@ def reproduce(out_dir: str | Path = "results", seeds: int = 10, quick: bool = Fa
               scheduler: str | None = None, planners: Sequence[str] = PLANNER_ORDER,
               scenarios: Sequence[str] = SCENARIOS, gif: bool = True, gif_frames: int = 80,
               progress: bool = True,
-              simulate_fn: Callable[..., Any] | None = None) -> dict[str, Any]:
-    """Runs scenarios x planners x seeds 0..seeds-1 (``quick``: one seed and no GIF), writes
-    the report and figures, and returns {"rows", "table_md", "files", "metrics"}.
+              simulate_fn: Callable[..., Any] | None = None,
+              predictor: str | None = None, pred_seeds: int = 3) -> dict[str, Any]:
+    """Runs scenarios x planners x seeds 0..seeds-1 (``quick``: one seed and no GIF) with
+    ``predictor`` (None: the library default), plus UAVF x every predictor x min(seeds,
+    pred_seeds) seeds for the horizon-error table; writes the report and figures, and returns
+    {"rows", "table_md", "files", "metrics", "prediction"}.
 
     Raises:
         ReproduceError: any run failed (nothing is averaged over partial results).
@@ -66,24 +70,50 @@ def reproduce(out_dir: str | Path = "results", seeds: int = 10, quick: bool = Fa
     (out / "scenarios").mkdir(parents=True, exist_ok=True)
     for sc in scenarios:
         save_scenario(builtins.get(sc), out / "scenarios" / f"{sc}.toml")
-    tasks = [Task(sc, pl, s, keep_result=(s == 0)) for sc in scenarios for pl in planners
-             for s in range(n_seeds)]
+    from .simulate import PREDICTORS
+
+    opts: tuple = (("pred_err_horizons_s", PRED_HORIZONS_S),)
+    if predictor is not None:
+        opts += (("predictor", predictor),)
+    tasks = [Task(sc, pl, s, keep_result=(s == 0), options=opts) for sc in scenarios
+             for pl in planners for s in range(n_seeds)]
+    n_main = len(tasks)
+    pred_planner = "uavf" if "uavf" in planners else planners[0]
+    tasks += [Task(sc, pred_planner, s, keep_result=True,
+                   options=(("pred_err_horizons_s", PRED_HORIZONS_S), ("predictor", q)))
+              for sc in scenarios for q in PREDICTORS for s in range(min(n_seeds, pred_seeds))]
     t0 = time.perf_counter()
     outs = run_tasks(tasks, backend=backend, scheduler=scheduler, n_workers=n_workers,
                      simulate_fn=simulate_fn, progress=progress, desc="reproduce")
-    failed = [o for o in outs if o["error"]]
-    if failed:
-        f = failed[0]
-        raise ReproduceError(f"{len(failed)} of {len(outs)} runs failed; first: {f['task']}: "
-                             f"{f['error']}\n{f.get('traceback', '')}")
+    pred_outs, outs = outs[n_main:], outs[:n_main]
+    for group, what in ((outs, "runs"), (pred_outs, "prediction runs")):
+        failed = [o for o in group if o["error"]]
+        if failed:
+            f = failed[0]
+            raise ReproduceError(f"{len(failed)} of {len(group)} {what} failed; first: "
+                                 f"{f['task']}: {f['error']}\n{f.get('traceback', '')}")
+    pred_rows = prediction_rows([{"scenario": o["task"]["scenario"],
+                                  "planner": o["task"]["planner"],
+                                  "predictor": dict(o["task"]["options"])["predictor"],
+                                  "pred_err_horizon": o["result"].pred_err_horizon}
+                                 for o in pred_outs])
     metrics = [o["metrics"] for o in outs]
     results = {(o["task"]["scenario"], o["task"]["planner"]): o["result"] for o in outs
                if o["result"] is not None}
     meta = {"seeds": n_seeds, "planners": ", ".join(planners),
             "wall_time_s": round(time.perf_counter() - t0, 1)}
-    files = list(write_report(out, metrics, meta).values())
+    if predictor is not None:
+        meta["predictor"] = predictor
+    report = write_report(out, metrics, meta, extra={"prediction": pred_rows})
+    pred_md = "\n".join(render_prediction_table(pred_rows))
+    with open(report["table"], "a", encoding="utf-8") as fh:
+        fh.write("\n" + pred_md)
+    files = list(report.values())
     gif_key = (scenarios[-1], "uavf") if gif and not quick else None
     files += _figures(out, results, scenarios, planners, gif_key, gif_frames)
+    from . import plots
+
+    files.append(plots.plot_horizon_error_by_predictor(pred_rows, out / "ukf_horizons.png"))
     rows = aggregate(metrics)
-    return {"rows": rows, "table_md": render_markdown(rows, meta), "files": files,
-            "metrics": metrics}
+    return {"rows": rows, "table_md": render_markdown(rows, meta) + "\n" + pred_md,
+            "files": files, "metrics": metrics, "prediction": pred_rows}

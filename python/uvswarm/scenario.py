@@ -85,3 +85,5 @@ class Scenario:
     planner_params: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
     # workspace bounds (xmin, ymin, xmax, ymax) for the global planner; None = from geometry
     bounds_m: Tuple[float, float, float, float] | None = None
+    # neighbour predictor "ca" | "ct" | "imm" | "intent"; None = uvswarm.simulate.DEFAULT_PREDICTOR
+    predictor: str | None = None

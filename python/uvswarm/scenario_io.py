@@ -166,7 +166,9 @@ def _field_names(cls: type) -> list[str]:
 
 _SIMPLE_TOP = ("dt_s", "t_max_s", "goal_radius_m", "safety_margin_m", "horizon_s")
 _TOP_KEYS = ("name", "description", *_SIMPLE_TOP, "bounds_m", "fence", "limits", "comms",
-             "planner_params", "drones", "circles", "polygons")
+             "planner_params", "drones", "circles", "polygons", "predictor")
+#: Neighbour predictors a scenario may name (the C++ core's list when it is available).
+PREDICTORS = ("ca", "ct", "imm", "intent")
 
 
 def _read_floats(rd: _Reader, raw: Any, key: str, cls: type) -> Any:
@@ -249,6 +251,11 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<scenario>",
                           "polygons": _read_list(rd, data, "polygons", _read_polygon)}
     if "description" in data:
         kw["description"] = rd.string(data["description"], "description")
+    if "predictor" in data:
+        kw["predictor"] = rd.string(data["predictor"], "predictor")
+        if kw["predictor"] not in PREDICTORS:
+            raise rd.fail("predictor", f"unknown predictor {kw['predictor']!r}; known: "
+                                       f"{', '.join(PREDICTORS)}")
     for n in _SIMPLE_TOP:
         if n in data:
             kw[n] = rd.number(data[n], n)
@@ -334,6 +341,8 @@ def dumps_scenario(sc: Scenario) -> str:
     out += [f"{n} = {_val(float(getattr(sc, n)))}" for n in _SIMPLE_TOP]
     if sc.bounds_m is not None:
         out.append(f"bounds_m = {_val(tuple(float(b) for b in sc.bounds_m))}")
+    if sc.predictor is not None:
+        out.append(f"predictor = {_val(sc.predictor)}")
     for n in ("fence", "limits", "comms"):
         out += ["", f"[{n}]", *_flat_table(getattr(sc, n))]
     for planner, params in sc.planner_params.items():

@@ -52,8 +52,29 @@ _SECTIONS: Dict[str, Tuple[str, ...]] = {
         "msg_pos_sigma_m",
         "msg_vel_sigma_mps",
         "max_msg_age_s",
+        "ct_q_jerk",
+        "q_omega",
+        "init_omega_sigma_radps",
+        "sojourn_ca_s",
+        "sojourn_ct_s",
     ),
+    "intent": ("max_age_s", "pos_sigma_m", "q_dev_m2ps3"),
 }
+
+#: Neighbour predictors (docs/algorithm.md section 4.5) and the default: the best one measured
+#: by bench/bench_prediction.py (bench/results/prediction.json).
+PREDICTORS: Tuple[str, ...] = ("ca", "ct", "imm", "intent")
+DEFAULT_PREDICTOR = "ca"
+
+
+def resolve_predictor(name: Any) -> str:
+    """The predictor to run: ``name``, or :data:`DEFAULT_PREDICTOR` for None; ValueError
+    naming the field otherwise."""
+    if name is None:
+        return DEFAULT_PREDICTOR
+    if not isinstance(name, str) or name not in PREDICTORS:
+        raise ValueError(f"predictor = {name!r} (allowed: {', '.join(PREDICTORS)})")
+    return name
 
 #: Short aliases for the most used section keys.
 _ALIASES: Dict[str, Tuple[str, str]] = {
@@ -70,7 +91,7 @@ _ALIASES: Dict[str, Tuple[str, str]] = {
 #: Every keyword accepted by :func:`simulate` besides scenario/planner/seed/threads.
 OVERRIDE_KEYS: Tuple[str, ...] = tuple(
     list(_TOP_LEVEL)
-    + ["bounds_m", "planner_params"]
+    + ["bounds_m", "planner_params", "predictor"]
     + sorted(_ALIASES)
     + [f"{s}__{k}" for s, keys in _SECTIONS.items() for k in keys]
 )
@@ -92,7 +113,8 @@ def auto_bounds(scenario: Scenario) -> Tuple[float, float, float, float]:
 
 
 #: Overrides that change a Scenario field (applied to the Scenario stored in the Result).
-_SCENARIO_TOP = ("dt_s", "t_max_s", "goal_radius_m", "safety_margin_m", "horizon_s", "bounds_m")
+_SCENARIO_TOP = ("dt_s", "t_max_s", "goal_radius_m", "safety_margin_m", "horizon_s", "bounds_m",
+                 "predictor")
 _SCENARIO_NESTED: Dict[str, Tuple[str, str]] = {
     "latency_s": ("comms", "latency_s"),
     "loss_prob": ("comms", "loss_prob"),
@@ -134,6 +156,8 @@ def effective_scenario(
         replaced["planner_params"] = params
     if top.get("bounds_m") is not None:
         top["bounds_m"] = tuple(top["bounds_m"])
+    if "predictor" in top:
+        resolve_predictor(top["predictor"])
     return dataclasses.replace(scenario, **top, **replaced), rest
 
 
@@ -176,6 +200,7 @@ def scenario_config(
         "limits": {k: float(getattr(s.limits, k)) for k in _SECTIONS["limits"]},
         "comms": {"latency_s": float(s.comms.latency_s), "loss_prob": float(s.comms.loss_prob)},
         "planner": planner,
+        "predictor": resolve_predictor(s.predictor),
         "planner_params": {k: float(v) for k, v in dict(s.planner_params.get(planner, {})).items()},
         "seed": int(seed),
         "threads": int(threads),

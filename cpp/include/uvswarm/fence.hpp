@@ -11,6 +11,7 @@
 #include <string>
 
 #include "uvswarm/prediction.hpp"
+#include "uvswarm/intent.hpp"
 #include "uvswarm/types.hpp"
 
 namespace uvswarm {
@@ -93,6 +94,10 @@ struct StateMessage {
   Vec2 p_m{0.0, 0.0};
   Vec2 v_mps{0.0, 0.0};
   Vec2 a_mps2{0.0, 0.0};
+  // --- intent (intent.hpp; cooperative senders only, absent by default) ---
+  bool has_intent = false;   ///< the fields below are set
+  double heading_rad = 0.0;  ///< sender's heading at timestamp_s [rad]
+  Intent intent;             ///< the primitive the sender flies
 };
 
 }  // namespace uvswarm

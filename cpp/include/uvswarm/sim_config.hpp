@@ -73,6 +73,10 @@ struct SimConfig {
   /// at the current speed, the classic CPA; default), true = the current arc (v, omega).
   bool threat_self_turning = false;
 
+  /// Neighbour predictor (predictor.hpp): "ca" | "ct" | "imm" | "intent".
+  std::string predictor = "ca";
+  IntentParams intent;  ///< intent-based prediction (predictor "intent")
+
   std::string planner = "uavf";                     ///< make_planner name
   std::map<std::string, double> planner_params;     ///< applied with Planner::set_param
 

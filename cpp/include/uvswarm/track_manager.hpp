@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "uvswarm/fence.hpp"
+#include "uvswarm/imm_state.hpp"
+#include "uvswarm/intent.hpp"
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/types.hpp"
 
@@ -38,6 +40,13 @@ struct TrackManagerParams {
   double msg_pos_sigma_m = 0.3;   ///< noise of a broadcast position [m]
   double msg_vel_sigma_mps = 0.1; ///< noise of a broadcast velocity [m/s]
   double max_msg_age_s = 0.5;     ///< messages older than this (vs. track time) are rejected
+  // --- turn-aware models (imm_tracker.hpp, docs/algorithm.md section 4.4) ---
+  TrackModel model = TrackModel::CA;  ///< CA (default), CT or IMM (CA + CT)
+  double ct_q_jerk = 0.3;             ///< white jerk of the CT mode [m²/s⁵]
+  double q_omega = 2.0;               ///< white turn acceleration of CA/CT modes [rad²/s³]
+  double init_omega_sigma_radps = 1.0;
+  double sojourn_ca_s = 2.0;          ///< IMM mean sojourn time in CA [s]
+  double sojourn_ct_s = 2.0;          ///< IMM mean sojourn time in CT [s]
   void validate() const;
 };
 
@@ -46,6 +55,9 @@ struct TrackEstimate {
   double t_s = 0.0;
   Vec6 x = Vec6::Zero();
   Mat6 P = Mat6::Identity();
+  /// CT / IMM tracks: the per-mode common states (x, P above are their combination's first
+  /// six entries); empty for CA tracks.
+  ImmState turn;
   Vec2 p_m() const { return x.segment<2>(0); }
   Vec2 v_mps() const { return x.segment<2>(2); }
   Vec2 a_mps2() const { return x.segment<2>(4); }
@@ -85,6 +97,12 @@ class TrackManager {
   std::size_t reprocessed_count() const { return reprocessed_; }
   const TrackManagerParams& params() const { return params_; }
 
+  // --- added by the predict work (docs/algorithm.md section 4.5) ---
+  /// The latest intent announced by neighbour `id` in an accepted state message, or nullptr.
+  const AnnouncedIntent* intent(int id) const;
+  /// Mode probabilities of an IMM track (one entry for CT, empty for CA).
+  std::vector<double> mode_probabilities(int id) const;
+
  private:
   struct Impl;
   /// A buffered measurement: kind, time, value, noise, observer, and the estimate after it.
@@ -106,6 +124,7 @@ class TrackManager {
   std::map<int, TrackEstimate> tracks_;  ///< filter state per neighbour id (time = last update)
   std::map<int, double> last_update_s_;
   std::map<int, History> history_;
+  std::map<int, AnnouncedIntent> intents_;
   std::size_t rejected_ = 0;
   std::size_t reprocessed_ = 0;
 };

@@ -144,6 +144,9 @@ class UnscentedKalmanFilter {
   const SigmaPointParams& sigma_params() const { return sp_; }
   /// Number of times a sigma-point Cholesky needed jitter to succeed.
   long jitter_count() const { return jitter_count_; }
+  /// log det S of the last successful update's innovation covariance (for the measurement
+  /// likelihood N(nu; 0, S) of an IMM: log L = -(nu^T S^-1 nu + log det S + M log 2pi) / 2).
+  double last_log_det_S() const { return log_det_S_; }
 
   /// Replace the state (checked: finite x, symmetric positive-definite P).
   void set_state(const VecN& x, const MatN& P) {
@@ -233,6 +236,7 @@ class UnscentedKalmanFilter {
     x_ = xn;
     P_ = Pn;
     jitter_count_ += jittered;
+    log_det_S_ = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
     return nu.dot(llt.solve(nu));
   }
 
@@ -254,6 +258,7 @@ class UnscentedKalmanFilter {
   double lambda_ = 0.0;
   Weights Wm_, Wc_;
   long jitter_count_ = 0;
+  double log_det_S_ = 0.0;
 };
 
 }  // namespace uvswarm

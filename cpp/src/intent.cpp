@@ -1,0 +1,91 @@
+/// @file intent.cpp
+/// @brief Prediction along an announced motion primitive (intent.hpp).
+#include "uvswarm/intent.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "uvswarm/check.hpp"
+
+namespace uvswarm {
+
+void Intent::validate() const {
+  check_finite("intent.t_s", t_s);
+  check_finite("intent.v_mps", v_mps);
+  check_nonnegative("intent.v_mps", v_mps);
+  check_finite("intent.omega_radps", omega_radps);
+  check_finite("intent.turn_s", turn_s);
+  check_nonnegative("intent.turn_s", turn_s);
+}
+
+void IntentParams::validate() const {
+  check_nonnegative("intent_max_age_s", max_age_s);
+  check_positive("intent_pos_sigma_m", pos_sigma_m);
+  check_nonnegative("intent_q_dev_m2ps3", q_dev_m2ps3);
+}
+
+double turn_duration_s(double direction_rad, double heading_rad, double omega_radps,
+                       double max_s) {
+  if (omega_radps == 0.0 || !std::isfinite(omega_radps)) return 0.0;
+  const double t = wrap_angle(direction_rad - heading_rad) / omega_radps;
+  if (!(t > 0.0)) return 0.0;
+  return std::min(t, max_s);
+}
+
+namespace {
+/// Advances s over [ta, ta + h] along the primitive (turn while t < t_turn_end).
+DroneState advance(DroneState s, double ta, double h, const Intent& it, double t_turn_end) {
+  if (h <= 0.0) return s;
+  const double turn = std::clamp(t_turn_end - ta, 0.0, h);
+  // a split within 1e-9 of a step end is rounding of the step grid, not a real split
+  if (turn >= h - 1e-9 * std::max(1.0, h)) return arc_step(s, it.v_mps, it.omega_radps, h);
+  if (turn <= 1e-9 * std::max(1.0, h)) return arc_step(s, it.v_mps, 0.0, h);
+  s = arc_step(s, it.v_mps, it.omega_radps, turn);
+  return arc_step(s, it.v_mps, 0.0, h - turn);
+}
+}  // namespace
+
+PredictedTrajectory predict_along_intent(const Vec2& p_m, double heading_rad, double t_msg_s,
+                                         const Intent& intent, const IntentParams& ip,
+                                         double t0_s, double horizon_s, double dt_s) {
+  intent.validate();
+  check_finite("heading_rad", heading_rad);
+  UVSWARM_CHECK(p_m.allFinite(), "p_m must be finite");
+  check_finite("t_msg_s", t_msg_s);
+  check_positive("dt_s", dt_s);
+  check_nonnegative("horizon_s", horizon_s);
+  UVSWARM_CHECK(t0_s >= t_msg_s - 1e-9, "t0_s = " << t0_s << " is before the message time "
+                                                  << t_msg_s);
+  const double n_d = std::floor(horizon_s / dt_s + 1e-9) + 1.0;
+  UVSWARM_CHECK(n_d <= 1e7, "horizon_s / dt_s gives " << n_d << " samples (allowed: <= 1e7)");
+  const std::size_t n = std::size_t(n_d);
+  const double t_turn_end = intent.t_s + intent.turn_s;
+  DroneState s;
+  s.p_m = p_m;
+  s.heading_rad = heading_rad;
+  // from the message time to t0 in whole steps of dt, then the remainder
+  double t = t_msg_s;
+  const double lag = std::max(0.0, t0_s - t_msg_s);
+  const long whole = long(std::floor(lag / dt_s + 1e-9));
+  for (long k = 0; k < whole; ++k, t += dt_s) s = advance(s, t, dt_s, intent, t_turn_end);
+  s = advance(s, t, t0_s - t, intent, t_turn_end);
+  t = t0_s;
+  PredictedTrajectory tr;
+  tr.t0_s = t0_s;
+  tr.dt_s = dt_s;
+  tr.mean_m.reserve(n);
+  tr.cov_m2.reserve(n);
+  const double var0 = ip.pos_sigma_m * ip.pos_sigma_m;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0) {
+      s = advance(s, t, dt_s, intent, t_turn_end);
+      t += dt_s;
+    }
+    const double age = t - t_msg_s;
+    tr.mean_m.push_back(s.p_m);
+    tr.cov_m2.push_back((var0 + ip.q_dev_m2ps3 * age * age * age / 3.0) * Mat2::Identity());
+  }
+  return tr;
+}
+
+}  // namespace uvswarm

@@ -1,0 +1,83 @@
+// Intent prediction is exact for a sender that flies the primitive it announced (commands held
+// per control period, the plant's arc step G_B); bad intents and predictor names are rejected.
+#include <stdexcept>
+
+#include "check_test.hpp"
+#include "uvswarm/intent.hpp"
+#include "uvswarm/kinematics.hpp"
+#include "uvswarm/predictor.hpp"
+
+using namespace uvswarm;
+
+namespace {
+
+/// The sender: turns at omega for n_turn control periods from t = 0, then straight, at v.
+std::vector<DroneState> fly(DroneState s, double v, double w, int n_turn, int n, double dt) {
+  std::vector<DroneState> out{s};
+  for (int k = 0; k < n; ++k) {
+    s = arc_step(s, v, k < n_turn ? w : 0.0, dt);
+    out.push_back(s);
+  }
+  return out;
+}
+
+bool throws_invalid(const Intent& it) {
+  try {
+    it.validate();
+  } catch (const std::invalid_argument&) {
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int main() {
+  const double dt = 0.1, v = 7.0, w = -1.6;
+  DroneState s0;
+  s0.p_m = {3.0, -4.0};
+  s0.heading_rad = 2.9;
+  const int n_turn = 5;
+  const auto truth = fly(s0, v, w, n_turn, 80, dt);
+  const Intent it{0.0, v, w, n_turn * dt};
+  const IntentParams ip;
+  // Message at every step m (state at t_m), predicted from t0 = t_m + lag (latency) on.
+  double worst = 0.0;
+  for (int m = 0; m <= 8; ++m) {
+    for (int lag = 0; lag <= 3; ++lag) {
+      const auto tr = predict_along_intent(truth[std::size_t(m)].p_m,
+                                           truth[std::size_t(m)].heading_rad, m * dt, it, ip,
+                                           (m + lag) * dt, 3.0, dt);
+      EXPECT_TRUE(tr.size() == 31);
+      for (std::size_t k = 0; k < tr.size(); ++k)
+        worst = std::max(worst, (tr.mean_m[k] - truth[std::size_t(m + lag) + k].p_m).norm());
+      // covariance grows with the age of the message
+      EXPECT_TRUE(tr.cov_m2.back()(0, 0) > tr.cov_m2.front()(0, 0));
+    }
+  }
+  EXPECT_NEAR(worst, 0.0, 1e-9);
+  // A turn that ends inside a control period (split step) is still the arc then the line.
+  const Intent half{0.0, v, w, 0.05};
+  const auto tr = predict_along_intent(s0.p_m, s0.heading_rad, 0.0, half, ip, 0.0, 0.2, dt);
+  DroneState a = arc_step(s0, v, w, 0.05);
+  a = arc_step(a, v, 0.0, 0.05);
+  EXPECT_NEAR((tr.mean_m[1] - a.p_m).norm(), 0.0, 1e-12);
+  // turn_duration_s: UAVF's direction alpha + omega tau gives tau back
+  EXPECT_NEAR(turn_duration_s(wrap_angle(2.9 + w * 0.5), 2.9, w, 3.0), 0.5, 1e-12);
+  EXPECT_NEAR(turn_duration_s(1.0, 1.0, 0.0, 3.0), 0.0, 0.0);
+  EXPECT_NEAR(turn_duration_s(0.5, 0.0, -1.0, 3.0), 0.0, 0.0);  // direction behind the turn
+  // bad input
+  EXPECT_TRUE(throws_invalid(Intent{0.0, std::nan(""), 0.0, 0.0}));
+  EXPECT_TRUE(throws_invalid(Intent{0.0, 1.0, 0.0, -0.1}));
+  EXPECT_TRUE(throws_invalid(Intent{0.0, 1.0, HUGE_VAL, 0.1}));
+  bool threw = false;
+  try {
+    (void)parse_predictor("kalman");
+  } catch (const std::invalid_argument& e) {
+    threw = std::string(e.what()).find("predictor") != std::string::npos;
+  }
+  EXPECT_TRUE(threw);
+  EXPECT_TRUE(parse_predictor("intent") == Predictor::Intent);
+  EXPECT_TRUE(track_model_for(Predictor::Intent) == TrackModel::IMM);
+  return uvswarm_test::report("test_intent");
+}
