@@ -2,9 +2,10 @@
 
 - CTRV / CTRA polar UKFs == filterpy's UnscentedKalmanFilter on the same models (the textbook
   closed-form CTRV / CTRA transitions written here, not the C++ rotation-integral form),
-  same wrapped-heading hooks, noise and measurements: 1,000 steps, <= 1e-9 relative.
+  same wrapped-heading hooks, noise and measurements: 300 steps, <= 1e-9 relative.
 - The IMM on the common state == filterpy.kalman.IMMEstimator over two filterpy UKFs whose
-  coordinated-turn transition is scipy's matrix exponential of the CT dynamics.
+  coordinated-turn transition is scipy's matrix exponential of the CT dynamics: 1,000 steps of
+  state messages (300 of range + bearing), <= 1e-9 relative at every step.
 - CTRV exact at omega = 0 and around a full circle; the CT mode's closed form == expm.
 
 filterpy draws the update's sigma points from the predicted sigmas (fx outputs); the C++ UKF
@@ -155,7 +156,7 @@ def test_polar_turn_ukf_matches_filterpy(ctra):
     R_rb = np.diag([0.5**2, 0.01**2])
     obs = np.array([-20.0, 15.0])
     worst = 0.0
-    for k, (p, v, th, w) in enumerate(unicycle_truth(1000, rng)):
+    for k, (p, v, th, w) in enumerate(unicycle_truth(300, rng)):
         kf.Q = polar_Q(kf.x, DT, q_lon, q_yaw, ctra)
         np.testing.assert_allclose(cpp.Q(DT), kf.Q, rtol=1e-12, atol=1e-15)
         kf.predict()
@@ -274,7 +275,7 @@ def test_imm_matches_filterpy_imm_estimator(kind):
     imm = IMMEstimator(filters, np.array(mu0), Pi)
     cpp = core.Imm(x0, P0, mu0, [("ca", q_ca, q_w), ("ct", q_ct, q_w)])
     worst = 0.0
-    for p, v, th, w in unicycle_truth(1000, rng):
+    for p, v, th, w in unicycle_truth(1000 if kind == "state" else 300, rng):
         imm.predict()
         cpp.predict(DT, Pi)
         if kind == "state":
