@@ -4,10 +4,10 @@
 /// and flies (speed v held, turn rate omega for turn_s seconds from t_s, then straight), and
 /// the receiver's prediction along it.
 ///
-/// Wire format (docs/algorithm.md section 4.5): the state message's 4-byte flags word gains
-/// bit 0 "intent present"; the intent adds four float32 fields (t_s as an offset to the
-/// message timestamp, v, omega, turn_s) plus the sender's heading (float32): 20 bytes on top
-/// of the 32-byte state (p, v, a as float32 pairs + float64 timestamp), 52 bytes in all.
+/// Wire format (docs/algorithm.md section 4.5): the state message (float64 timestamp + p, v, a
+/// as float32 pairs = 32 bytes) gains a 4-byte flags word (bit 0 "intent present") and five
+/// float32 fields: heading, v, omega, turn_s and t_s as an offset to the message timestamp
+/// (24 bytes), 56 bytes in all.
 #include <limits>
 
 #include "uvswarm/kinematics.hpp"
