@@ -4,7 +4,8 @@
   closed-form CTRV / CTRA transitions written here, not the C++ rotation-integral form),
   same wrapped-heading hooks, noise and measurements: 300 steps, <= 1e-9 relative.
 - The IMM on the common state == filterpy.kalman.IMMEstimator over two filterpy UKFs whose
-  coordinated-turn transition is scipy's matrix exponential of the CT dynamics: 1,000 steps of
+  coordinated-turn transition is the complex-exponential solution of the CT dynamics (scipy's
+  matrix exponential near omega = 0; both checked against each other): 1,000 steps of
   state messages (300 of range + bearing), <= 1e-9 relative at every step.
 - CTRV exact at omega = 0 and around a full circle; the CT mode's closed form == expm.
 
@@ -191,6 +192,20 @@ def ct_expm_fx(x, dt):
     return np.r_[expm(A * dt) @ x[:6], w]
 
 
+def ct_complex_fx(x, dt):
+    """The CT flow with 2D vectors as complex numbers (v' = i omega v + a, a' = i omega a):
+    V = (v0 + t a0) e^{i w t}, A = a0 e^{i w t}, P = p0 + v0 (e^{i w t} - 1)/(i w)
+    + a0 (t e^{i w t}/(i w) + (e^{i w t} - 1)/w^2); expm below |w t| = 1e-2 (cancellation)."""
+    w = x[6]
+    if abs(w * dt) < 1e-2:
+        return ct_expm_fx(x, dt)
+    p0, v0, a0 = complex(x[0], x[1]), complex(x[2], x[3]), complex(x[4], x[5])
+    e = np.exp(1j * w * dt)
+    p = p0 + v0 * (e - 1) / (1j * w) + a0 * (dt * e / (1j * w) + (e - 1) / w**2)
+    v, a = (v0 + dt * a0) * e, a0 * e
+    return np.array([p.real, p.imag, v.real, v.imag, a.real, a.imag, w])
+
+
 def ca_fx7(x, dt):
     y = x.copy()
     y[0:2] += dt * x[2:4] + 0.5 * dt * dt * x[4:6]
@@ -218,6 +233,9 @@ def test_ct_mode_closed_form_equals_expm(w):
         for T in (0.1, 1.0, 3.0):
             np.testing.assert_allclose(core.mode_fx("ct", x, T), ct_expm_fx(x, T),
                                        rtol=1e-11, atol=1e-11)
+            if abs(w * T) >= 1e-2:
+                np.testing.assert_allclose(ct_complex_fx(x, T), ct_expm_fx(x, T),
+                                           rtol=1e-11, atol=1e-11)
     np.testing.assert_allclose(core.mode_fx("ct", np.r_[x[:6], 0.0], 2.0),
                                core.mode_fx("ca", np.r_[x[:6], 0.0], 2.0), rtol=1e-14, atol=1e-13)
 
@@ -271,7 +289,7 @@ def test_imm_matches_filterpy_imm_estimator(kind):
         hx = lambda x: rb_hx(x, obs)  # noqa: E731
         hooks = {"residual_z": rb_residual, "z_mean_fn": rb_mean}
     filters = [_fp_ukf(ca_fx7, q7(DT, q_ca, q_w), R, x0, P0, hx, **hooks),
-               _fp_ukf(ct_expm_fx, q7(DT, q_ct, q_w), R, x0, P0, hx, **hooks)]
+               _fp_ukf(ct_complex_fx, q7(DT, q_ct, q_w), R, x0, P0, hx, **hooks)]
     imm = IMMEstimator(filters, np.array(mu0), Pi)
     cpp = core.Imm(x0, P0, mu0, [("ca", q_ca, q_w), ("ct", q_ct, q_w)])
     worst = 0.0

@@ -34,7 +34,7 @@ def _planner(name: str) -> str:
 
 def _predictor(name: str | None) -> dict:
     """``{"predictor": name}`` for simulate(), {} for None; UserError for an unknown name."""
-    from .simulate import PREDICTORS
+    from .scenario_io import PREDICTORS
 
     if name is None:
         return {}

@@ -20,6 +20,7 @@ import numpy as np
 from . import _core
 from .result import Result, events_from_arrays
 from .scenario import Scenario
+from .scenario_io import PREDICTORS as SCENARIO_PREDICTORS
 
 logger = logging.getLogger(__name__)
 
@@ -63,7 +64,7 @@ _SECTIONS: Dict[str, Tuple[str, ...]] = {
 
 #: Neighbour predictors (docs/algorithm.md section 4.5) and the default: the best one measured
 #: by bench/bench_prediction.py (bench/results/prediction.json).
-PREDICTORS: Tuple[str, ...] = ("ca", "ct", "imm", "intent")
+PREDICTORS: Tuple[str, ...] = SCENARIO_PREDICTORS
 DEFAULT_PREDICTOR = "ca"
 
 
