@@ -81,9 +81,9 @@ def test_circle_swap_geometry():
     assert np.allclose(np.angle(np.exp(1j * (heads - to_centre))), 0.0, atol=1e-12)
 
 
-@pytest.mark.parametrize("bad", ["circle_swap_3", "circle_swap_65", "circle_swap_0"])
+@pytest.mark.parametrize("bad", ["circle_swap_3", "circle_swap_129", "circle_swap_0"])
 def test_circle_swap_range(bad):
-    with pytest.raises(ScenarioError, match=r"circle_swap_N: N must be an integer in \[4, 64\]"):
+    with pytest.raises(ScenarioError, match=r"circle_swap_N: N must be an integer in \[4, 128\]"):
         builtins.get(bad)
 
 

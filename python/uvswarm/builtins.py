@@ -2,12 +2,16 @@
 
 ``scenario1`` and ``scenario2`` are TOML files shipped in ``uvswarm/scenarios`` (their geometry
 and why it was chosen is documented in the files and in docs/algorithm.md §7). The others are
-generated here: ``head_on``, ``overtaking``, ``circle_swap_<N>`` (N = 4..64),
-``formations_crossing`` and ``formation_obstacle_field``.
+generated here: ``head_on``, ``overtaking``, ``circle_swap_<N>`` (N = 4..128),
+``formations_crossing`` and ``formation_obstacle_field``; and the seeded dense-swarm families of
+:mod:`uvswarm.generators` by name: ``circle_swap_<N>_intruder_v<V>``, ``random_field_<N>_s<SEED>``
+(``_c<K>``: with K random circles), ``four_way_<N>``, ``multi_lane_<L>x<N>``,
+``crossing_<DEG>``. Generated swaps and families get t_max = 3 × straight-line time + 60 s.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 from importlib import resources
@@ -16,11 +20,13 @@ from typing import Callable
 from .scenario import CircleSpec, DroneSpec, PolygonSpec, Scenario
 from .scenario_check import ScenarioError, check_scenario
 from .scenario_io import loads_scenario
+from . import generators
+from .generators import circle_swap
 
 __all__ = ["CIRCLE_SWAP_N_RANGE", "describe", "get", "names"]
 
 #: Allowed N of ``circle_swap_<N>`` (inclusive).
-CIRCLE_SWAP_N_RANGE: tuple[int, int] = (4, 64)
+CIRCLE_SWAP_N_RANGE: tuple[int, int] = (4, generators.CIRCLE_SWAP_N_MAX)
 _TOML_NAMES = ("scenario1", "scenario2")
 _SEED_PARAMS = {"uavf": {"mu1": 6.0, "mu2": 2.0, "mu3": 1.0, "mu4": 1.0}}
 
@@ -52,26 +58,6 @@ def overtaking() -> Scenario:
         drones=(_drone(0, (0, 0), (300, 0)),
                 _drone(1, (30, 0), (250, 0), speed_mps=4.0, cooperative=False)),
         bounds_m=(-40.0, -60.0, 340.0, 60.0), t_max_s=100.0)
-
-
-def circle_swap(n: int) -> Scenario:
-    """N drones evenly on a circle, each flying to the antipode (all meet in the centre).
-
-    Radius max(40, 1.25·N) m keeps neighbours about 7.9 m apart at N = 64."""
-    lo, hi = CIRCLE_SWAP_N_RANGE
-    if isinstance(n, bool) or not isinstance(n, int) or not lo <= n <= hi:
-        raise ScenarioError(f"N must be an integer in [{lo}, {hi}] (got {n!r})",
-                            source="<builtin>", key="circle_swap_N")
-    r = max(40.0, 1.25 * n)
-    drones = []
-    for i in range(n):
-        a = 2.0 * math.pi * i / n
-        s = (r * math.cos(a), r * math.sin(a))
-        drones.append(_drone(i, s, (-s[0], -s[1])))
-    m = r + 40.0
-    return Scenario(name=f"circle_swap_{n}",
-                    description=f"{n} drones on a {r:g} m circle swap to antipodes",
-                    drones=tuple(drones), bounds_m=(-m, -m, m, m), t_max_s=60.0 + 2.0 * r / 5.0)
 
 
 def _wedge(n: int, spacing_m: float) -> list[tuple[float, float]]:
@@ -123,6 +109,22 @@ _GENERATED: dict[str, Callable[[], Scenario]] = {
     "formation_obstacle_field": formation_obstacle_field,
 }
 _CIRCLE_SWAP = re.compile(r"^circle_swap_(\d+)$")
+_NUM = r"(\d+(?:\.\d+)?)"
+#: Parametrised families: name pattern -> builder from the match groups.
+_FAMILIES: list[tuple[re.Pattern[str], Callable[..., Scenario]]] = [
+    (re.compile(rf"^circle_swap_(\d+)_intruder_v{_NUM}$"),
+     lambda n, v: generators.circle_swap_intruder(int(n), float(v))),
+    (re.compile(r"^random_field_(\d+)_s(\d+)(?:_c(\d+))?$"),
+     lambda n, s, c: generators.random_field(int(n), int(s), n_circles=int(c or 0))),
+    (re.compile(r"^four_way_(\d+)$"), lambda n: generators.four_way_crossing(int(n))),
+    (re.compile(r"^multi_lane_(\d+)x(\d+)$"),
+     lambda a, b: generators.multi_lane_crossing(int(a), int(b))),
+    (re.compile(rf"^crossing_{_NUM}$"),
+     lambda a: generators.crossing_pair(float(a))),
+]
+#: Example names of the families (shown by names()).
+_FAMILY_EXAMPLES = ("circle_swap_8_intruder_v10", "random_field_16_s0", "random_field_13_s1_c3",
+                    "four_way_4", "multi_lane_3x3", "crossing_45")
 
 
 def _load_toml(name: str) -> Scenario:
@@ -132,8 +134,9 @@ def _load_toml(name: str) -> Scenario:
 
 def names() -> list[str]:
     """Concrete built-in names (``circle_swap_<N>`` accepts any N in CIRCLE_SWAP_N_RANGE; the
-    list shows N = 4, 8, 16, 32, 64)."""
-    return [*_TOML_NAMES, *_GENERATED, *(f"circle_swap_{n}" for n in (4, 8, 16, 32, 64))]
+    list shows N = 4, 8, 16, 32, 64, 128, and one example of each generated family)."""
+    return [*_TOML_NAMES, *_GENERATED, *_FAMILY_EXAMPLES,
+            *(f"circle_swap_{n}" for n in (4, 8, 16, 32, 64, 128))]
 
 
 def get(name: str) -> Scenario:
@@ -145,9 +148,15 @@ def get(name: str) -> Scenario:
         sc = _GENERATED[name]()
     else:
         m = _CIRCLE_SWAP.match(name)
+        fam = next(((f, mm) for f, mm in ((f, p.match(name)) for p, f in _FAMILIES) if mm),
+                   None)
+        if fam is not None:
+            sc = dataclasses.replace(fam[0](*fam[1].groups()), name=name)
+            check_scenario(sc, source=f"<builtin {name}>")
+            return sc
         if not m:
             raise ScenarioError(
-                f"unknown built-in scenario {name!r}; known: {', '.join(names()[:-5])}, "
+                f"unknown built-in scenario {name!r}; known: {', '.join(names()[:-6])}, "
                 f"circle_swap_<N> (N = {CIRCLE_SWAP_N_RANGE[0]}..{CIRCLE_SWAP_N_RANGE[1]})",
                 source="<builtin>")
         sc = circle_swap(int(m.group(1)))
