@@ -103,7 +103,9 @@ void bind_data(py::module_& m) {
       .def_readwrite("pos_cov_m2", &NeighbourTrack::pos_cov_m2)
       .def_readwrite("radius_m", &NeighbourTrack::radius_m)
       .def_readwrite("prediction", &NeighbourTrack::prediction)
-      .def_readwrite("threat", &NeighbourTrack::threat);
+      .def_readwrite("threat", &NeighbourTrack::threat)
+      .def_readwrite("msg_age_s", &NeighbourTrack::msg_age_s)
+      .def_readwrite("vel_cov_m2ps2", &NeighbourTrack::vel_cov_m2ps2);
 
   py::class_<PlanDiagnostics>(m, "PlanDiagnostics")
       .def_property_readonly("histogram", [](const PlanDiagnostics& d) { return to_array(d.histogram); })

@@ -66,6 +66,7 @@ struct Agent {
   TrackManager tracks;
   std::map<int, LinkStateMachine> links;     ///< per neighbour id
   std::map<int, ThreatState> threats;        ///< hysteresis memory per neighbour id
+  std::map<int, double> last_msg_s;          ///< timestamp of the newest message applied per id
   PlannerMemory memory;
   std::deque<PendingMessage> inbox;          ///< ordered by delivery time (FIFO: fixed latency)
   /// Per recorded horizon: predictions awaiting their truth, ordered by due step.
@@ -247,7 +248,10 @@ void Simulator::Impl::sense(std::size_t i, Agent& a, std::mt19937_64& rng) {
 void Simulator::Impl::deliver(Agent& a, double t_s) {
   const double eps = 1e-9 * cfg.dt_s;
   while (!a.inbox.empty() && a.inbox.front().deliver_s <= t_s + eps) {
-    a.tracks.update_state_message(a.inbox.front().msg);
+    const StateMessage& msg = a.inbox.front().msg;
+    a.tracks.update_state_message(msg);
+    double& last = a.last_msg_s.try_emplace(msg.sender_id, -HUGE_VAL).first->second;
+    last = std::max(last, msg.timestamp_s);
     a.inbox.pop_front();
   }
 }
@@ -286,12 +290,15 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     nt.v_mps = est.v_mps();
     nt.a_mps2 = est.a_mps2();
     nt.pos_cov_m2 = est.P.block<2, 2>(0, 0);
+    nt.vel_cov_m2ps2 = est.P.block<2, 2>(2, 2);
     nt.radius_m = cfg.drones[j].radius_m;
     nt.prediction = a.tracks.predict_trajectory(id, t_s, cfg.horizon_s, cfg.dt_s);
     const ClosestApproach ca = closest_approach(self_pred, nt.prediction, cfg.threat_sigma_scale);
     auto prev = a.threats.find(id);
     const ThreatState before = prev == a.threats.end() ? ThreatState::Safe : prev->second;
     nt.threat = assess_threat(ca, cfg.zones, cfg.threat, before);
+    const auto lm = a.last_msg_s.find(id);
+    if (lm != a.last_msg_s.end()) nt.msg_age_s = std::max(0.0, t_s - lm->second);
     if (nt.threat != before) {
       a.events.push_back(SimEvent{t_s, cfg.drones[i].id, id, EventKind::ThreatChange,
                                   static_cast<double>(nt.threat)});
@@ -315,6 +322,9 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   // Forget the threat memory of dropped tracks.
   for (auto it = a.threats.begin(); it != a.threats.end();) {
     it = a.tracks.has(it->first) ? std::next(it) : a.threats.erase(it);
+  }
+  for (auto it = a.last_msg_s.begin(); it != a.last_msg_s.end();) {
+    it = a.tracks.has(it->first) ? std::next(it) : a.last_msg_s.erase(it);
   }
   a.max_threat = static_cast<std::int8_t>(max_threat);
 

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <cstdio>
+#include <cstdlib>
 
 #include "uvswarm/check.hpp"
 #include "uvswarm/sweep.hpp"
@@ -54,6 +56,26 @@ const std::vector<Spec>& specs() {
       UAVF_PARAM("sweep_backend", sweep_backend, 0, 1, true, "0 analytic, 1 FCL"),
       UAVF_PARAM("obstacle_sample_m", obstacle_sample_m, 0.05, 100, false,
                  "polygon boundary sampling [m]"),
+      UAVF_PARAM("braking_check", brake.enabled, 0, 1, true,
+                 "1: candidates must be braking-safe (docs 5.7)"),
+      UAVF_PARAM("coop_msg_age_s", brake.coop_msg_age_s, 0, 10, false,
+                 "cooperative = state message at most this old [s]"),
+      UAVF_PARAM("braking_margin_m", brake.margin_m, 0, 10, false,
+                 "extra contact radius of the braking check [m]"),
+      UAVF_PARAM("noncoop_range_m", brake.noncoop_range_m, 0, 1e4, false,
+                 "UV-only tracks within this range are hard-checked over the horizon [m]"),
+      UAVF_PARAM("w_ttc", live.w_ttc, 0, 1e3, false, "weight of the time-to-contact term"),
+      UAVF_PARAM("w_side", live.w_side, 0, 1e3, false, "weight of passing on the wrong side"),
+      UAVF_PARAM("side_conflict_m", live.side_conflict_m, 0, 100, false,
+                 "closest approach within this of contact = conflict [m]"),
+      UAVF_PARAM("w_prune", live.w_prune, 0, 1e3, false, "weight of a histogram-blocked direction"),
+      UAVF_PARAM("stuck_time_s", live.stuck_time_s, 1e-3, 1e4, false,
+                 "no progress for this long = stuck [s]"),
+      UAVF_PARAM("stuck_progress_m", live.stuck_progress_m, 1e-3, 1e3, false,
+                 "progress that resets the stuck timer [m]"),
+      UAVF_PARAM("recovery_time_s", live.recovery_time_s, 0, 1e3, false, "recovery length [s]"),
+      UAVF_PARAM("recovery_turn_rad", live.recovery_turn_rad, 0, kPi, false,
+                 "goal bearing rotated right during recovery [rad]"),
   };
   return s;
 }
@@ -66,6 +88,10 @@ double max_sigma_radius(const Mat2& c) {
   return std::sqrt(std::max(0.0, lam));
 }
 
+/// Braking manoeuvres are checked over at most this many plant periods (a_min so small that
+/// stopping takes longer is outside the guarantee, docs §5.7).
+constexpr int kMaxBrakeSamples = 400;
+
 /// Everything one decision needs that does not depend on the candidate.
 struct Scene {
   std::vector<double> H;
@@ -77,6 +103,12 @@ struct Scene {
   std::vector<double> nb_radius;
   std::vector<std::vector<double>> nb_extra;
   std::vector<BoundingCircle> nb_bound;  ///< partner path + radius + max extra
+  std::vector<std::uint8_t> nb_coop;     ///< 0: hard horizon check (close UV-only track)
+  // braking tubes of cooperative neighbours at t_now + k·dt (plant period), k < n_brake
+  int n_brake = 0;
+  std::vector<std::vector<Vec2>> tube_c;
+  std::vector<std::vector<double>> tube_R;  ///< r_own + r_nb + margin + e_k + k·sigma_k
+  std::vector<BoundingCircle> tube_bound;
   bool emergency = false;
   mutable std::size_t hint = 0;
 };
@@ -99,6 +131,8 @@ void UavfParams::validate() const {
   UVSWARM_CHECK(sweep_backend == 0 || sweep_backend == 1,
                 "sweep_backend = " << sweep_backend << " (allowed: 0 analytic, 1 FCL)");
   check_range("obstacle_sample_m", obstacle_sample_m, 0.05, 100.0);
+  brake.validate();
+  live.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }
@@ -172,6 +206,32 @@ void add_neighbour(const UavfParams& P, const PlanInput& in, const NeighbourTrac
   sc.mask_discs.push_back({nb.p_m - in.self.p_m, r_rs});
 }
 
+/// Braking tube of a cooperative neighbour (braking.hpp) when it can reach the own braking
+/// manoeuvre: both stay within v·dt·n_brake of where they are.
+void add_tube(const UavfParams& P, const PlanInput& in, const NeighbourTrack& nb, double v_hi,
+              Scene& sc) {
+  const int n = sc.n_brake;
+  const double dt = in.dt_s;
+  const double reach = (v_hi + std::max(in.limits.v_max_mps, nb.v_mps.norm())) * dt * n;
+  const double r0 = in.radius_m + nb.radius_m + P.brake.margin_m;
+  const double sig = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);
+  if ((nb.p_m - in.self.p_m).norm() > reach + r0 + sig + 5.0) return;
+  std::vector<Vec2> c(static_cast<std::size_t>(n));
+  std::vector<double> e(static_cast<std::size_t>(n));
+  neighbour_braking_tube(nb.p_m, nb.v_mps, in.limits, dt, n, c.data(), e.data());
+  // The tube already holds every manoeuvre: only the estimate's own error enters.
+  const double sig_v = P.sigma_scale * max_sigma_radius(nb.vel_cov_m2ps2);
+  double r_max = 0.0;
+  for (int k = 0; k < n; ++k) {
+    e[std::size_t(k)] += r0 + sig + sig_v * dt * double(k);
+    r_max = std::max(r_max, e[std::size_t(k)]);
+  }
+  SampledPath cp{0.0, dt, c};
+  sc.tube_bound.push_back(bounding_circle(cp, r_max));
+  sc.tube_c.push_back(std::move(c));
+  sc.tube_R.push_back(std::move(e));
+}
+
 /// One pass over the neighbours: resample each once, feed the histogram (threatening ones,
 /// fence) and the sweep partners (those that can reach us within the horizon).
 void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerMemory& mem,
@@ -184,11 +244,26 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
   const int K = P.cand.n_steps();
   const double dt = P.cand.rollout_dt_s, ra = in.radius_m + hp.safety_margin_m;
   const std::size_t n_nb = in.neighbours ? in.neighbours->size() : 0;
+  sc.n_brake = std::min(kMaxBrakeSamples,
+                        braking_steps(std::max(v_hi, in.limits.v_max_mps), in.limits, in.dt_s) + 2);
   for (std::size_t i = 0; i < n_nb; ++i) {
     const NeighbourTrack& nb = (*in.neighbours)[i];
     const bool threat = nb.threat != ThreatState::Safe;  // fence: Safe neighbours do not matter
+    const bool coop = P.brake.enabled && nb.msg_age_s <= P.brake.coop_msg_age_s;
+    if (coop) add_tube(P, in, nb, v_hi, sc);
     if (!threat && !P.sweep_all_neighbours) continue;
     resample_neighbour(nb, in.t_s, dt, K, P.sigma_scale, pts, extra);
+    // Hard horizon check only for a UV-only track within noncoop_range_m (inside R2 a
+    // cooperative drone broadcasts, so a silent one there is an intruder).
+    const bool hard_nc = !coop && (nb.p_m - in.self.p_m).norm() <= P.brake.noncoop_range_m;
+    const double sp = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);
+    if (coop) {  // a cooperative neighbour's manoeuvres are bounded by its braking tube (hard
+                 // check); its soft look-ahead uses the estimate's error, not process noise
+      const double sv = P.sigma_scale * max_sigma_radius(nb.vel_cov_m2ps2);
+      for (int k = 0; k <= K; ++k) extra[std::size_t(k)] = sp + sv * dt * double(k);
+    } else if (!hard_nc) {  // far UV-only track: soft look-ahead at its current error
+      std::fill(extra.begin(), extra.end(), sp);
+    }
     for (int k = 0; k <= K; ++k) extra[std::size_t(k)] += P.deviation_growth_mps * dt * double(k);
     if (threat) add_neighbour(P, in, nb, pts, one, sc);
     sc.emergency = sc.emergency || nb.threat == ThreatState::Emergency;
@@ -199,6 +274,7 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
     if (!reach) continue;
     sc.nb_paths.push_back(SampledPath{0.0, dt, pts});
     sc.nb_radius.push_back(nb.radius_m);
+    sc.nb_coop.push_back(hard_nc ? 0 : 1);
     sc.nb_extra.push_back(extra);
     sc.nb_bound.push_back(bounding_circle(sc.nb_paths.back(),
                                           nb.radius_m + *std::max_element(extra.begin(), extra.end())));
@@ -244,41 +320,74 @@ double analytic_contact(const SampledPath& a, double r0, const SampledPath& b,
   return HUGE_VAL;
 }
 
-/// Contact time [s from now] of a roll-out: the earliest over all partners when `earliest`,
-/// else the first found (any contact rejects the candidate; an upper bound of the earliest);
-/// +inf when collision-free.
-/// Partners whose bounding circle cannot overlap the roll-out's are skipped.
-double contact(const UavfParams& P, const PlanInput& in, const Scene& sc, const SampledPath& path,
-               bool earliest) {
+/// Earliest contact times [s from now] of a horizon roll-out (+inf when free), partners whose
+/// bounding circle cannot overlap the roll-out's skipped: `t_all` over every partner and the
+/// obstacles (safety margin included: the time-to-contact of the soft cost); `t_nc` over the
+/// non-cooperative partners only (they do not brake: their horizon check is hard).
+void horizon_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
+                     const SampledPath& path, double& t_all, double& t_nc) {
   const double ra = in.radius_m + P.hist.safety_margin_m;
   const bool fcl = P.sweep_backend == 1;
   const BoundingCircle bc = bounding_circle(path, ra);
-  double t_min = HUGE_VAL;
+  t_all = t_nc = HUGE_VAL;
   const std::size_t n = sc.nb_paths.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (sc.hint + i) % n;
+  for (std::size_t j = 0; j < n; ++j) {
     if (!may_overlap(bc, sc.nb_bound[j])) continue;
+    const bool coop = sc.nb_coop[j] != 0;
     double t = HUGE_VAL;
     if (fcl) {
       const auto r = first_contact_time(path, ra, sc.nb_paths[j], sc.nb_radius[j], sc.nb_extra[j],
                                         SweepBackend::FCL);
       if (r) t = *r;
     } else {
-      t = analytic_contact(path, ra + sc.nb_radius[j], sc.nb_paths[j], sc.nb_extra[j], t_min);
+      t = analytic_contact(path, ra + sc.nb_radius[j], sc.nb_paths[j], sc.nb_extra[j],
+                           coop ? t_all : std::max(t_all, t_nc));
     }
-    if (std::isinf(t)) continue;
-    t_min = std::min(t_min, t);
-    if (!earliest) {
-      sc.hint = j;
-      return t_min;
-    }
+    t_all = std::min(t_all, t);
+    if (!coop) t_nc = std::min(t_nc, t);
   }
   if (in.obstacles && !in.obstacles->empty()) {
     const auto t = first_obstacle_contact_time(path, ra, *in.obstacles,
                                                fcl ? SweepBackend::FCL : SweepBackend::Analytic);
-    if (t) t_min = std::min(t_min, *t);
+    if (t) t_all = std::min(t_all, *t);
   }
-  return t_min;
+}
+
+/// First contact [s from now] of an own braking path (plant period) with the cooperative
+/// neighbours' braking tubes and the static obstacles (braking.hpp); +inf when braking-safe.
+double braking_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
+                       const std::vector<Vec2>& own) {
+  const int n = sc.n_brake;
+  const SampledPath op{0.0, in.dt_s, own};
+  const BoundingCircle bc = bounding_circle(op, 0.0);
+  double t = HUGE_VAL;
+  for (std::size_t j = 0; j < sc.tube_c.size(); ++j) {
+    if (!may_overlap(bc, sc.tube_bound[j])) continue;
+    t = std::min(t, braking_contact_time(own.data(), sc.tube_c[j].data(), sc.tube_R[j].data(), n,
+                                         in.dt_s));
+  }
+  if (in.obstacles && !in.obstacles->empty()) {
+    const auto to = first_obstacle_contact_time(op, in.radius_m + P.brake.margin_m, *in.obstacles);
+    if (to && *to > 0.0) t = std::min(t, *to);  // already within the margin: do not freeze
+  }
+  return t;
+}
+
+/// Passing-side rule (liveness.hpp): 1 when the roll-out passes a conflicting partner (closest
+/// approach within side_conflict_m of contact) with that partner on its right, else 0.
+int wrong_side(const UavfParams& P, const PlanInput& in, const Scene& sc, const SampledPath& path) {
+  if (P.live.w_side <= 0.0) return 0;
+  const double ra = in.radius_m + P.hist.safety_margin_m;
+  BoundingCircle bc = bounding_circle(path, ra + P.live.side_conflict_m);
+  const int n = int(path.p_m.size());
+  for (std::size_t j = 0; j < sc.nb_paths.size(); ++j) {
+    if (!may_overlap(bc, sc.nb_bound[j])) continue;
+    int side = 0;
+    const double d = closest_approach_side(path.p_m.data(), sc.nb_paths[j].p_m.data(),
+                                           std::min(n, int(sc.nb_paths[j].p_m.size())), side);
+    if (d < ra + sc.nb_radius[j] + P.live.side_conflict_m && side < 0) return 1;
+  }
+  return 0;
 }
 
 struct Scored {
@@ -288,12 +397,14 @@ struct Scored {
   bool pruned = false;
 };
 
-/// B(c) of every candidate (analytic: no roll-out needed), pruned by the masked histogram.
+/// B(c) of every candidate (analytic: no roll-out needed), pruned by the masked histogram; the
+/// goal bearing is rotated by goal_rot_rad (liveness recovery: a detour).
 void score(const UavfParams& P, const PlanInput& in, const Scene& sc, double prev_dir,
-           const std::vector<Candidate>& cands, std::vector<Scored>& out) {
+           double goal_rot_rad, const std::vector<Candidate>& cands, std::vector<Scored>& out) {
   const double d_goal = (in.goal_m - in.self.p_m).norm();
   const double v_pref = preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits);
-  const double beta_t = std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x());
+  const double beta_t =
+      std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x()) + goal_rot_rad;
   out.resize(cands.size());
   const int K = P.cand.n_steps(), nt = P.cand.n_turn_steps();
   for (std::size_t i = 0; i < cands.size(); ++i) {
@@ -309,54 +420,51 @@ void score(const UavfParams& P, const PlanInput& in, const Scene& sc, double pre
   }
 }
 
-/// Unpruned first, each group by ascending cost; stable so ties keep the generation order
-/// (omega ascending: the right turn first).
-std::vector<std::size_t> evaluation_order(const std::vector<Scored>& sc_c) {
+/// Ascending lower bound B(c) + w_prune·[pruned] of the selection score J; stable so ties keep
+/// the generation order (omega ascending: the right turn first).
+std::vector<std::size_t> evaluation_order(const UavfParams& P, const std::vector<Scored>& sc_c,
+                                          std::vector<double>& lb) {
+  lb.resize(sc_c.size());
+  for (std::size_t i = 0; i < sc_c.size(); ++i)
+    lb[i] = sc_c[i].cost + (sc_c[i].pruned ? P.live.w_prune : 0.0);
   std::vector<std::size_t> order(sc_c.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (sc_c[a].pruned != sc_c[b].pruned) return sc_c[b].pruned;
-    return sc_c[a].cost < sc_c[b].cost;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return lb[a] < lb[b]; });
   return order;
 }
 
-/// Fallback when no candidate is collision-free: the safest primitive, i.e. the one whose
-/// roll-out touches last (earliest contact over all partners); among those within
-/// kTtcTie_s of that best time the slowest (brake when braking is as safe), then the cheaper.
-/// EmergencyStop when even the best contact is within emergency_ttc_s, else
-/// NoFeasibleCandidate. `bound[i]` is a contact time already found for candidate i (an upper
-/// bound of its earliest contact): candidates are refined in descending bound order and
-/// skipped once their bound cannot reach the tie band of the best earliest contact.
+/// Fallback when no candidate is braking-safe: the braking manoeuvre (maximum deceleration from
+/// the first period on, turning at one of the candidate turn rates) whose first contact — with
+/// the braking tubes, the obstacles and the non-cooperative partners' predicted paths — is the
+/// latest; among those within kTtcTie_s of it the smallest |omega|. Never a faster one.
 constexpr double kTtcTie_s = 0.1;
 
-std::size_t fallback(const UavfParams& P, const PlanInput& in, const Scene& sc,
-                     const std::vector<Candidate>& cands, const std::vector<std::size_t>& order,
-                     const std::vector<double>& bound, SampledPath& path, PlanStatus& status) {
-  const int K = P.cand.n_steps(), nt = P.cand.n_turn_steps();
-  std::vector<std::size_t> by_bound = order;
-  std::stable_sort(by_bound.begin(), by_bound.end(),
-                   [&](std::size_t a, std::size_t b) { return bound[a] > bound[b]; });
-  std::vector<double> ttc(cands.size(), -1.0);  // -1: cannot be in the tie band
+std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Scene& sc,
+                             const std::vector<Candidate>& cands) {
+  const int K = P.cand.n_steps();
+  const double dtr = P.cand.rollout_dt_s;
+  std::vector<Vec2> own(std::size_t(sc.n_brake));
+  SampledPath hp{0.0, dtr, std::vector<Vec2>(std::size_t(K + 1))};
+  const double v_lo = cands.front().v_mps;  // speed-major, ascending: the slowest level
+  std::size_t best = 0;
   double best_t = -1.0;
-  for (std::size_t idx : by_bound) {
-    if (bound[idx] < best_t - kTtcTie_s) break;
-    rollout_arc(in.self, cands[idx].v_mps, cands[idx].omega_radps, path.dt_s, K, nt,
-                path.p_m.data(), nullptr);
-    ttc[idx] = contact(P, in, sc, path, true);
-    best_t = std::max(best_t, ttc[idx]);
-  }
-  std::size_t chosen = order.front();
-  bool found = false;
-  for (std::size_t idx : order) {  // cost order: the first slowest within the tie band
-    if (ttc[idx] < best_t - kTtcTie_s) continue;
-    if (!found || cands[idx].v_mps < cands[chosen].v_mps) {
-      chosen = idx;
-      found = true;
+  for (std::size_t i = 0; i < cands.size() && cands[i].v_mps == v_lo; ++i) {
+    const double w = cands[i].omega_radps;
+    own_braking_path(in.self, v_lo, w, w, in.dt_s, in.limits, sc.n_brake, own.data());
+    double t = braking_contact(P, in, sc, own);
+    own_braking_path(in.self, v_lo, w, w, dtr, in.limits, K + 1, hp.p_m.data());
+    double t_all = HUGE_VAL, t_nc = HUGE_VAL;
+    horizon_contact(P, in, sc, hp, t_all, t_nc);
+    t = std::min(t, t_nc);
+    const bool better = t > best_t + kTtcTie_s ||
+                        (t >= best_t - kTtcTie_s && std::abs(w) < std::abs(cands[best].omega_radps));
+    if (best_t < 0.0 || better) {
+      best = i;
+      best_t = std::max(best_t, t);
     }
   }
-  status = best_t < P.emergency_ttc_s ? PlanStatus::EmergencyStop : PlanStatus::NoFeasibleCandidate;
-  return chosen;
+  return best;
 }
 
 }  // namespace
@@ -379,7 +487,8 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   out.diag.blocked = sc.masked;
   out.diag.replanned = sc.emergency;
   mem.prev_binary = sc.binary;
-  if ((in.goal_m - in.self.p_m).norm() <= P.goal_tolerance_m) {
+  const double d_goal = (in.goal_m - in.self.p_m).norm();
+  if (d_goal <= P.goal_tolerance_m) {
     double v = 0.0, w = 0.0;
     saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);
     out.v_cmd_mps = v;
@@ -387,27 +496,49 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     out.status = PlanStatus::GoalReached;
     return out;
   }
+  const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
+  if (std::getenv("UVDBG") && in.neighbours && std::abs(in.t_s - 3.0) < 1e-6) for (auto& nb : *in.neighbours) fprintf(stderr, "nb %d age %g sp %g sv %g v %g st %d ntube %zu\n", nb.id, nb.msg_age_s, max_sigma_radius(nb.pos_cov_m2), max_sigma_radius(nb.vel_cov_m2ps2), nb.v_mps.norm(), int(sc.nb_paths.size()), sc.tube_c.size());
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
   std::vector<Scored> sc_c;
-  score(P, in, sc, prev_dir, cands, sc_c);
-  const std::vector<std::size_t> order = evaluation_order(sc_c);
+  score(P, in, sc, prev_dir, recovering ? -P.live.recovery_turn_rad : 0.0, cands, sc_c);
+  std::vector<double> lb;
+  const std::vector<std::size_t> order = evaluation_order(P, sc_c, lb);
   const int K = P.cand.n_steps(), nt = P.cand.n_turn_steps();
+  const double T = P.cand.horizon_s;
   SampledPath path{0.0, P.cand.rollout_dt_s, std::vector<Vec2>(std::size_t(K + 1))};
+  std::vector<Vec2> own(std::size_t(sc.n_brake));
   long chosen = -1;
-  std::vector<double> bound(sc_c.size(), HUGE_VAL);
-  for (std::size_t idx : order) {
-    rollout_arc(in.self, cands[idx].v_mps, cands[idx].omega_radps, path.dt_s, K, nt,
-                path.p_m.data(), nullptr);
+  double best_J = HUGE_VAL;
+  bool chosen_free = false;
+  for (std::size_t idx : order) {  // J >= lb: stop once no candidate can beat the best
+    if (lb[idx] >= best_J) break;
+    const Candidate& c = cands[idx];
     ++out.diag.candidates_evaluated;
-    bound[idx] = contact(P, in, sc, path, false);
-    if (std::isinf(bound[idx])) {
+    if (P.brake.enabled) {
+      own_braking_path(in.self, c.v_mps, c.omega_radps, 0.0, in.dt_s, in.limits, sc.n_brake,
+                       own.data());
+      if (!std::isinf(braking_contact(P, in, sc, own))) continue;
+    }
+    rollout_arc(in.self, c.v_mps, c.omega_radps, path.dt_s, K, nt, path.p_m.data(), nullptr);
+    double t_all = HUGE_VAL, t_nc = HUGE_VAL;
+    horizon_contact(P, in, sc, path, t_all, t_nc);
+    if (!std::isinf(P.brake.enabled ? t_nc : t_all)) continue;  // hard: non-cooperative ones
+    const double J = lb[idx] + P.live.w_ttc * (1.0 - std::min(t_all, T) / T) +
+                     P.live.w_side * wrong_side(P, in, sc, path);
+    if (J < best_J) {
+      best_J = J;
       chosen = long(idx);
-      out.diag.candidates_feasible = 1;
-      break;
+      chosen_free = std::isinf(t_all);
     }
   }
-  if (chosen < 0) chosen = long(fallback(P, in, sc, cands, order, bound, path, out.status));
+  if (chosen >= 0) {
+    out.diag.candidates_feasible = 1;
+    out.status = chosen_free ? PlanStatus::Ok : PlanStatus::NoFeasibleCandidate;
+  } else {
+    chosen = long(braking_fallback(P, in, sc, cands));
+    out.status = PlanStatus::EmergencyStop;
+  }
   const Scored& c = sc_c[std::size_t(chosen)];
   double v = c.c.v_mps, w = c.c.omega_radps;
   saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);

@@ -17,6 +17,7 @@
 
 #include "uvswarm/fence.hpp"
 #include "uvswarm/kinematics.hpp"
+#include "uvswarm/liveness.hpp"
 #include "uvswarm/obstacles.hpp"
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/types.hpp"
@@ -30,9 +31,14 @@ struct NeighbourTrack {
   Vec2 v_mps{0.0, 0.0};     ///< estimated velocity [m/s]
   Vec2 a_mps2{0.0, 0.0};    ///< estimated acceleration [m/s²]
   Mat2 pos_cov_m2 = Mat2::Zero();
+  Mat2 vel_cov_m2ps2 = Mat2::Zero();  ///< velocity covariance of the estimate [m²/s²]
   double radius_m = 0.5;    ///< neighbour's body radius [m]
   PredictedTrajectory prediction;  ///< over the planner horizon, t0 = now
   ThreatState threat = ThreatState::Safe;
+  /// Age of the newest state message applied to this track [s]; +inf = never (tracked by UV
+  /// only: non-cooperative, or no link yet). UAVF's braking check treats a neighbour as
+  /// cooperative only while this is at most `coop_msg_age_s`.
+  double msg_age_s = HUGE_VAL;
 };
 
 /// Input of one planning decision.
@@ -78,6 +84,7 @@ struct PlannerMemory {
   std::vector<std::uint8_t> prev_binary; ///< VFH+ binary-histogram hysteresis
   std::vector<Vec2> global_path_m;       ///< VFH*: waypoints from the OMPL global path
   std::size_t next_waypoint = 0;
+  LivenessMemory live;                   ///< UAVF: progress / stuck detection (liveness.hpp)
 };
 
 /// A named parameter with its documented allowed range (inclusive).

@@ -6,9 +6,11 @@
 /// masked histogram, sorted by cost and accepted at the first one whose space-time sweep is
 /// collision-free against every threatening neighbour's predicted trajectory (inflated by its
 /// k-sigma position uncertainty) and the static obstacles.
+#include "uvswarm/braking.hpp"
 #include "uvswarm/candidates.hpp"
 #include "uvswarm/cost.hpp"
 #include "uvswarm/histogram.hpp"
+#include "uvswarm/liveness.hpp"
 #include "uvswarm/planner.hpp"
 
 namespace uvswarm {
@@ -31,6 +33,8 @@ struct UavfParams {
                                    ///< PotentialDanger / Emergency ones, [0, 1]
   int sweep_backend = 0;           ///< 0 analytic, 1 FCL (SweepBackend), [0, 1]
   double obstacle_sample_m = 1.0;  ///< polygon boundary sampling for the histogram [m], [0.05, 100]
+  BrakingParams brake;             ///< braking safety (braking.hpp, docs §5.7)
+  LivenessParams live;             ///< time-to-contact cost, passing side, stuck recovery (§5.8)
   void validate() const;
 };
 

@@ -1,0 +1,54 @@
+#pragma once
+/// @file liveness.hpp
+/// @brief UAVF liveness (docs/algorithm.md §5.8): decentralised rules that keep dense swarms
+/// flowing instead of freezing. Each drone decides from what it senses and receives; there is no
+/// coordinator and no negotiation.
+///  1. Time-to-contact-aware selection: among braking-safe candidates, J(c) = B(c) +
+///     w_ttc·(1 − min(t_c, T)/T) + w_side·[wrong side] + w_prune·[pruned], t_c the first contact
+///     of the candidate's horizon roll-out with any predicted neighbour (margin included), T the
+///     horizon. A conflict-free candidate is preferred by its B(c) alone (the seed's rule).
+///  2. Consistent passing side ("keep right"): a candidate whose roll-out passes a conflicting
+///     neighbour (closest approach within side_conflict_m of contact) with that neighbour on
+///     its right pays w_side; every drone applies the same rule, so in a head-on both veer right
+///     and a circle swap turns into a counter-clockwise roundabout.
+///  3. Stuck detection and recovery: no progress towards the goal (best distance improved by
+///     less than stuck_progress_m) for stuck_time_s starts a recovery of recovery_time_s in which
+///     the goal bearing used by sigma_t is rotated by −recovery_turn_rad (a detour to the right,
+///     the same side for everyone).
+#include "uvswarm/types.hpp"
+
+namespace uvswarm {
+
+struct LivenessParams {
+  double w_ttc = 6.0;               ///< weight of the time-to-contact term, [0, 1e3]
+  double w_side = 2.0;              ///< weight of passing a conflict on the wrong side, [0, 1e3]
+  double side_conflict_m = 3.0;     ///< a neighbour whose closest approach is within this of
+                                    ///< contact is a conflict for the side rule [m], [0, 100]
+  double w_prune = 1.0;             ///< weight of a direction blocked in the masked histogram,
+                                    ///< [0, 1e3]
+  double stuck_time_s = 6.0;        ///< no progress for this long = stuck [s], (0, 1e4]
+  double stuck_progress_m = 1.0;    ///< progress that resets the stuck timer [m], (0, 1e3]
+  double recovery_time_s = 3.0;     ///< length of a recovery [s], [0, 1e3]
+  double recovery_turn_rad = 1.0;   ///< goal bearing rotated right by this in recovery, [0, pi]
+  void validate() const;
+};
+
+/// Per-drone progress memory (in PlannerMemory).
+struct LivenessMemory {
+  double best_goal_dist_m = HUGE_VAL;  ///< smallest distance to the goal so far [m]
+  double best_t_s = 0.0;               ///< when it last improved by stuck_progress_m [s]
+  double recovery_until_s = -HUGE_VAL; ///< recovering while t < this [s]
+  int recoveries = 0;                  ///< recoveries started (diagnostics)
+};
+
+/// Updates the progress memory at time t with the current distance to the goal; returns true
+/// while the drone is in recovery (a recovery starts when no progress was made for
+/// stuck_time_s, and the timer restarts when it ends).
+bool update_liveness(const LivenessParams& p, double t_s, double d_goal_m, LivenessMemory& m);
+
+/// Closest approach of two paths sampled at the same times (piecewise linear): returns the
+/// minimum distance and writes the side of b seen from a at that moment along a's direction of
+/// motion u_a (+1: b on a's left, −1: on its right, 0: undefined).
+double closest_approach_side(const Vec2* a, const Vec2* b, int n_samples, int& side);
+
+}  // namespace uvswarm
