@@ -78,7 +78,9 @@ double braking_contact_time(const Vec2* a, const Vec2* b, const double* R, int n
   const double shift = d0 <= R[0] ? (R[0] - d0) + 1e-9 : 0.0;
   if (n_samples == 1) return HUGE_VAL;
   for (int k = 0; k + 1 < n_samples; ++k) {
-    const double R0 = std::max(0.0, R[k] - shift), R1 = std::max(0.0, R[k + 1] - shift);
+    const double R0s = R[k] - shift, R1s = R[k + 1] - shift;
+    if (R0s < 0.0 && R1s < 0.0) continue;  // |d| >= 0 > R: no contact on this segment
+    const double R0 = std::max(0.0, R0s), R1 = std::max(0.0, R1s);
     const Vec2 d = a[k] - b[k];
     const Vec2 dd = (a[k + 1] - a[k]) - (b[k + 1] - b[k]);
     const double tau = first_contact_fraction(d, dd, R0, R1 - R0);

@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <cstdio>
-#include <cstdlib>
 
 #include "uvswarm/check.hpp"
 #include "uvswarm/sweep.hpp"
@@ -497,7 +495,6 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     return out;
   }
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
-  if (std::getenv("UVDBG") && in.neighbours && std::abs(in.t_s - 3.0) < 1e-6) for (auto& nb : *in.neighbours) fprintf(stderr, "nb %d age %g sp %g sv %g v %g st %d ntube %zu\n", nb.id, nb.msg_age_s, max_sigma_radius(nb.pos_cov_m2), max_sigma_radius(nb.vel_cov_m2ps2), nb.v_mps.norm(), int(sc.nb_paths.size()), sc.tube_c.size());
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
   std::vector<Scored> sc_c;
@@ -509,7 +506,8 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   SampledPath path{0.0, P.cand.rollout_dt_s, std::vector<Vec2>(std::size_t(K + 1))};
   std::vector<Vec2> own(std::size_t(sc.n_brake));
   long chosen = -1;
-  double best_J = HUGE_VAL;
+  double best_J = HUGE_VAL, t_evade = -1.0;
+  std::vector<double> evade_t(cands.size(), -1.0);  // braking-safe, t_nc finite
   bool chosen_free = false;
   for (std::size_t idx : order) {  // J >= lb: stop once no candidate can beat the best
     if (lb[idx] >= best_J) break;
@@ -523,7 +521,11 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     rollout_arc(in.self, c.v_mps, c.omega_radps, path.dt_s, K, nt, path.p_m.data(), nullptr);
     double t_all = HUGE_VAL, t_nc = HUGE_VAL;
     horizon_contact(P, in, sc, path, t_all, t_nc);
-    if (!std::isinf(P.brake.enabled ? t_nc : t_all)) continue;  // hard: non-cooperative ones
+    if (!std::isinf(P.brake.enabled ? t_nc : t_all)) {  // hard: non-cooperative ones
+      evade_t[idx] = t_nc;  // candidate evasion of a non-cooperative track (may speed up)
+      t_evade = std::max(t_evade, evade_t[idx]);
+      continue;
+    }
     const double J = lb[idx] + P.live.w_ttc * (1.0 - std::min(t_all, T) / T) +
                      P.live.w_side * wrong_side(P, in, sc, path);
     if (J < best_J) {
@@ -535,6 +537,12 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   if (chosen >= 0) {
     out.diag.candidates_feasible = 1;
     out.status = chosen_free ? PlanStatus::Ok : PlanStatus::NoFeasibleCandidate;
+  } else if (t_evade >= 0.0) {  // braking-safe, but a close non-cooperative track conflicts:
+    // the latest contact, among those within kTtcTie_s of it the cheapest (order)
+    for (std::size_t idx : order)
+      if (chosen < 0 && evade_t[idx] >= 0.0 && evade_t[idx] >= t_evade - kTtcTie_s)
+        chosen = long(idx);
+    out.status = PlanStatus::EmergencyStop;
   } else {
     chosen = long(braking_fallback(P, in, sc, cands));
     out.status = PlanStatus::EmergencyStop;
