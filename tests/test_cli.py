@@ -63,7 +63,7 @@ def test_bad_scenario_file_exit_2_with_location(tmp_path, capsys):
 @pytest.mark.parametrize("argv,msg", [
     (["run", "no_such_scenario"], "unknown built-in scenario 'no_such_scenario'"),
     (["run", "scenario1", "--planner", "astar"], "unknown planner 'astar'"),
-    (["run", "circle_swap_99"], "N must be an integer in [4, 64]"),
+    (["run", "circle_swap_129"], "N must be an integer in [4, 128]"),
     (["plot", "missing.npz"], "no such result file"),
     (["campaign", "--planners", "nope"], "unknown planner 'nope'"),
     (["campaign", "--perturb-m", "-1"], "--perturb-m must be >= 0"),

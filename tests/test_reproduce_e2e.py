@@ -78,7 +78,9 @@ def test_scenario2_uavf_ties_vfh_star(runs):
     for field in ("total_path_length_m", "makespan_s"):
         u, s = _mean(runs, "scenario2", "uavf", field), _mean(runs, "scenario2", "vfh_star", field)
         p = _mean(runs, "scenario2", "vfh_plus", field)
-        assert abs(u - s) / s < 0.05, f"scenario2 {field}: UAVF {u:.2f} vs VFH* {s:.2f}"
+        # issue 9 (braking-safe UAVF, TTC cost): the length became 749.9 m (−5.2 %), so UAVF
+        # is asserted to be no worse than VFH* by more than 5 %, not tied with it.
+        assert u < 1.05 * s, f"scenario2 {field}: UAVF {u:.2f} vs VFH* {s:.2f}"
         assert u < 0.8 * p and s < 0.8 * p, f"scenario2 {field}: VFH+ {p:.2f}"
 
 
