@@ -19,6 +19,9 @@ find_package(Boost 1.71 REQUIRED CONFIG)
 find_package(fcl 0.7 REQUIRED CONFIG)
 find_package(ompl 1.5 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+# HMAC-SHA256 of state messages (message_auth.cpp): the system's OpenSSL libcrypto, a
+# well-reviewed implementation with constant-time compare (no home-made cryptography).
+find_package(OpenSSL 1.1 REQUIRED COMPONENTS Crypto)
 
 # OMPL's config exports variables only, and OMPL_LIBRARIES names Boost dev symlinks
 # that need extra -dev packages (BUILD-NOTES trap 1): link libompl.so alone.
@@ -30,7 +33,8 @@ target_link_libraries(uvswarm_ompl INTERFACE ${UVSWARM_OMPL_LIBRARY})
 file(GLOB UVSWARM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
 add_library(uvswarm_core STATIC ${UVSWARM_CORE_SOURCES})
 target_include_directories(uvswarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
-target_link_libraries(uvswarm_core PUBLIC Eigen3::Eigen Boost::headers fcl uvswarm_ompl Threads::Threads)
+target_link_libraries(uvswarm_core PUBLIC Eigen3::Eigen Boost::headers fcl uvswarm_ompl Threads::Threads
+                      OpenSSL::Crypto)
 set_target_properties(uvswarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(uvswarm_core PRIVATE -Wall -Wextra -Wpedantic)
 if(UVSWARM_SANITIZE)

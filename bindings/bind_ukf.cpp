@@ -206,16 +206,27 @@ void bind_tracks(py::module_& m) {
   py::class_<TrackManagerParams>(m, "TrackManagerParams", "TrackManager parameters (validated).")
       .def(py::init([](double q_jerk, double timeout_s, double init_vel_sigma_mps,
                        double init_acc_sigma_mps2, double msg_pos_sigma_m,
-                       double msg_vel_sigma_mps, double max_msg_age_s) {
+                       double msg_vel_sigma_mps, double max_msg_age_s, double max_future_s,
+                       int max_buffered, double gate_prob, double uv_restart_prob,
+                       int flag_after_failures, int unflag_after_passes) {
              TrackManagerParams p{q_jerk, timeout_s, init_vel_sigma_mps, init_acc_sigma_mps2,
                                   msg_pos_sigma_m, msg_vel_sigma_mps, max_msg_age_s};
+             p.max_future_s = max_future_s;
+             p.max_buffered = max_buffered;
+             p.gate_prob = gate_prob;
+             p.uv_restart_prob = uv_restart_prob;
+             p.flag_after_failures = flag_after_failures;
+             p.unflag_after_passes = unflag_after_passes;
              p.validate();
              return p;
            }),
            py::arg("q_jerk") = 1.0, py::arg("timeout_s") = 2.0,
            py::arg("init_vel_sigma_mps") = 5.0, py::arg("init_acc_sigma_mps2") = 3.0,
            py::arg("msg_pos_sigma_m") = 0.3, py::arg("msg_vel_sigma_mps") = 0.1,
-           py::arg("max_msg_age_s") = 0.5)
+           py::arg("max_msg_age_s") = 0.5, py::arg("max_future_s") = 0.1,
+           py::arg("max_buffered") = 256, py::arg("gate_prob") = 0.999,
+           py::arg("uv_restart_prob") = 0.99999, py::arg("flag_after_failures") = 3,
+           py::arg("unflag_after_passes") = 10)
       .def_readwrite("q_jerk", &TrackManagerParams::q_jerk)
       .def_readwrite("timeout_s", &TrackManagerParams::timeout_s)
       .def_readwrite("init_vel_sigma_mps", &TrackManagerParams::init_vel_sigma_mps)
@@ -223,7 +234,29 @@ void bind_tracks(py::module_& m) {
       .def_readwrite("msg_pos_sigma_m", &TrackManagerParams::msg_pos_sigma_m)
       .def_readwrite("msg_vel_sigma_mps", &TrackManagerParams::msg_vel_sigma_mps)
       .def_readwrite("max_msg_age_s", &TrackManagerParams::max_msg_age_s)
+      .def_readwrite("max_future_s", &TrackManagerParams::max_future_s)
+      .def_readwrite("max_buffered", &TrackManagerParams::max_buffered)
+      .def_readwrite("gate_prob", &TrackManagerParams::gate_prob)
+      .def_readwrite("uv_restart_prob", &TrackManagerParams::uv_restart_prob)
+      .def_readwrite("flag_after_failures", &TrackManagerParams::flag_after_failures)
+      .def_readwrite("unflag_after_passes", &TrackManagerParams::unflag_after_passes)
       .def("validate", &TrackManagerParams::validate);
+
+  py::class_<RejectionCounts>(m, "RejectionCounts", "Measurements not applied, by reason.")
+      .def_readonly("stale", &RejectionCounts::stale)
+      .def_readonly("future", &RejectionCounts::future)
+      .def_readonly("duplicate", &RejectionCounts::duplicate)
+      .def_readonly("gate_track", &RejectionCounts::gate_track)
+      .def_readonly("gate_uv", &RejectionCounts::gate_uv)
+      .def_readonly("flagged", &RejectionCounts::flagged)
+      .def_readonly("no_track", &RejectionCounts::no_track)
+      .def("total", &RejectionCounts::total);
+  py::class_<TrackEventCounts>(m, "TrackEventCounts", "Track restarts and flag changes.")
+      .def_readonly("restart_gap", &TrackEventCounts::restart_gap)
+      .def_readonly("restart_uv", &TrackEventCounts::restart_uv)
+      .def_readonly("restart_numeric", &TrackEventCounts::restart_numeric)
+      .def_readonly("flags_raised", &TrackEventCounts::flags_raised)
+      .def_readonly("flags_cleared", &TrackEventCounts::flags_cleared);
 
   using RB = RangeBearingMeasurement;
   py::class_<RB>(m, "RangeBearingMeasurement", "UV range + world-frame bearing from an observer.")
@@ -264,7 +297,17 @@ void bind_tracks(py::module_& m) {
            },
            py::arg("id"), py::arg("t_s"), py::arg("range_m"), py::arg("range_sigma_m"),
            py::arg("observer_p_m"))
-      .def("update_state_message", &TM::update_state_message, py::arg("msg"))
+      .def("update_state_message",
+           [](TM& tm, const StateMessage& msg, const py::object& receiver_t_s) {
+             if (receiver_t_s.is_none()) {
+               tm.update_state_message(msg);
+             } else {
+               tm.update_state_message(msg, receiver_t_s.cast<double>());
+             }
+           },
+           py::arg("msg"), py::arg("receiver_t_s") = py::none(),
+           "Apply a broadcast state after the integrity checks (future stamp, replay, chi-square "
+           "gates, flagged sender); receiver_t_s advances the receiver's clock first.")
       .def("update_many",
            [](TM& tm, const std::vector<RB>& zs, const std::vector<StateMessage>& msgs) {
              py::gil_scoped_release release;
@@ -293,6 +336,12 @@ void bind_tracks(py::module_& m) {
       .def("predict_trajectory", &TM::predict_trajectory, py::arg("id"), py::arg("t_s"),
            py::arg("horizon_s"), py::arg("dt_s"))
       .def_property_readonly("rejected_count", &TM::rejected_count)
+      .def_property_readonly("rejections", &TM::rejections)
+      .def_property_readonly("track_events", &TM::track_events)
+      .def("is_flagged", &TM::is_flagged, py::arg("id"))
+      .def("flagged_ids", &TM::flagged_ids)
+      .def("last_message_s", &TM::last_message_s, py::arg("id"))
+      .def_property_readonly("clock_s", &TM::clock_s)
       .def_property_readonly("reprocessed_count", &TM::reprocessed_count)
       .def_property_readonly("params", &TM::params);
 }

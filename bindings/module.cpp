@@ -12,6 +12,7 @@ void bind_ukf(py::module_& m);
 void bind_sweep(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_sim(py::module_& m);
+void bind_auth(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "uvswarm C++ core: UV channel and ranging, virtual fence, UKF, planners, simulator";
@@ -25,4 +26,5 @@ PYBIND11_MODULE(_core, m) {
   bind_sweep(m);
   bind_planner(m);
   bind_sim(m);
+  bind_auth(m);
 }

@@ -10,7 +10,9 @@
 #include "uvswarm/track_manager.hpp"
 
 #include <algorithm>
+#include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 
 #include "uvswarm/ca_model.hpp"
 #include "uvswarm/check.hpp"
@@ -19,13 +21,43 @@ namespace uvswarm {
 
 void TrackManagerParams::validate() const {
   check_positive("q_jerk", q_jerk);
-  check_positive("timeout_s", timeout_s);
+  check_range("timeout_s", timeout_s, 0.0, 60.0, true, false);
   check_positive("init_vel_sigma_mps", init_vel_sigma_mps);
   check_positive("init_acc_sigma_mps2", init_acc_sigma_mps2);
   check_positive("msg_pos_sigma_m", msg_pos_sigma_m);
   check_positive("msg_vel_sigma_mps", msg_vel_sigma_mps);
-  check_nonnegative("max_msg_age_s", max_msg_age_s);
+  check_range("max_msg_age_s", max_msg_age_s, 0.0, 60.0);
+  check_range("max_future_s", max_future_s, 0.0, 10.0);
+  UVSWARM_CHECK(max_buffered >= 1 && max_buffered <= 10000,
+                "max_buffered = " << max_buffered << " (allowed: [1, 10000])");
+  check_range("gate_prob", gate_prob, 0.0, 1.0, true, false);
+  check_range("uv_restart_prob", uv_restart_prob, 0.0, 1.0, true, false);
+  UVSWARM_CHECK(flag_after_failures >= 1 && flag_after_failures <= 1000,
+                "flag_after_failures = " << flag_after_failures << " (allowed: [1, 1000])");
+  UVSWARM_CHECK(unflag_after_passes >= 1 && unflag_after_passes <= 1000,
+                "unflag_after_passes = " << unflag_after_passes << " (allowed: [1, 1000])");
 }
+
+namespace {
+/// Largest accepted |range|, |sigma|, |coordinate|: beyond these the squared terms of the
+/// covariance overflow or lose every significant digit of a 1 m measurement.
+constexpr double kMaxRange_m = 1e6;
+constexpr double kMaxCoord_m = 1e9;
+constexpr double kMaxSpeed_mps = 1e4;
+constexpr std::size_t kMaxTrajectorySamples = 10000000;  // as prediction.cpp
+
+/// Finite, positive diagonal and positive semi-definite (LDLT pivots >= -1e-9 max |P|).
+bool covariance_ok(const Mat6& P) {
+  if (!P.allFinite() || (P.diagonal().array() <= 0.0).any()) return false;
+  Eigen::LDLT<Mat6> ldlt(P);
+  const double scale = P.cwiseAbs().maxCoeff();
+  return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() >= -1e-9 * scale).all();
+}
+
+void check_magnitude(const char* field, double v, double limit) {
+  check_range(field, v, -limit, limit);
+}
+}  // namespace
 
 struct TrackManager::Impl {
   enum Kind { kRangeBearing = 0, kRange = 1, kState = 2 };
@@ -74,17 +106,136 @@ struct TrackManager::Impl {
     return e;
   }
 
+  /// Forget a track (its integrity record and newest UV measurement are kept).
+  static void erase_track(TrackManager& tm, int id) {
+    tm.tracks_.erase(id);
+    tm.history_.erase(id);
+    tm.last_update_s_.erase(id);
+    tm.msg_times_.erase(id);
+  }
+
+  static void start_track(TrackManager& tm, int id, const Buffered& m) {
+    const TrackEstimate e = initialise(id, m, tm.params_);
+    tm.tracks_[id] = e;
+    tm.history_[id] = History{e, {}};
+    tm.last_update_s_[id] = m.t_s;
+    if (m.kind == kState) note_message(tm, id, m.t_s);
+  }
+
+  static void note_message(TrackManager& tm, int id, double t_s) {
+    tm.msg_times_[id].insert(t_s);
+    SenderIntegrity& g = tm.integrity_[id];
+    g.last_applied_s = std::max(g.last_applied_s, t_s);
+  }
+
+  /// The estimate just before time t in the buffered history, predicted to t.
+  static TrackEstimate prior_at(const TrackManager& tm, int id, double t_s) {
+    const TrackEstimate& cur = tm.tracks_.at(id);
+    if (t_s >= cur.t_s) return predict(cur, t_s, tm.params_.q_jerk);
+    const History& h = tm.history_.at(id);
+    const auto pos = std::upper_bound(h.entries.begin(), h.entries.end(), t_s,
+                                      [](double t, const Buffered& b) { return t < b.t_s; });
+    const TrackEstimate& e = pos == h.entries.begin() ? h.anchor : std::prev(pos)->post;
+    return predict(e, t_s, tm.params_.q_jerk);
+  }
+
+  /// The own range+bearing of `id` nearest in time to t (within timeout_s), or null.
+  static const Buffered* nearest_uv(const TrackManager& tm, int id, double t_s) {
+    const Buffered* best = nullptr;
+    const auto hit = tm.history_.find(id);
+    if (hit != tm.history_.end()) {
+      for (const Buffered& b : hit->second.entries) {
+        if (b.kind == kRangeBearing && (!best || std::abs(b.t_s - t_s) < std::abs(best->t_s - t_s)))
+          best = &b;
+      }
+    }
+    const auto lit = tm.last_uv_.find(id);
+    if (lit != tm.last_uv_.end() &&
+        (!best || std::abs(lit->second.t_s - t_s) < std::abs(best->t_s - t_s)))
+      best = &lit->second;
+    if (best && std::abs(best->t_s - t_s) > tm.params_.timeout_s) return nullptr;
+    return best;
+  }
+
+  /// Integrity checks of a state message (message_gate.hpp); true = apply it.
+  static bool admit_message(TrackManager& tm, int id, const Buffered& m) {
+    const TrackManagerParams& p = tm.params_;
+    RejectionCounts& rej = tm.rejections_;
+    if (std::isfinite(tm.clock_s_) && m.t_s > tm.clock_s_ + p.max_future_s)
+      return ++rej.future, false;
+    const auto mt = tm.msg_times_.find(id);
+    if (mt != tm.msg_times_.end() && mt->second.count(m.t_s)) return ++rej.duplicate, false;
+    const auto it = tm.tracks_.find(id);
+    const bool restart = it != tm.tracks_.end() && m.t_s - it->second.t_s > p.timeout_s;
+    bool track_ok = true, uv_ok = true;
+    if (it != tm.tracks_.end() && !restart) {
+      const TrackEstimate& cur = it->second;
+      if (m.t_s < cur.t_s &&
+          (m.t_s < cur.t_s - p.max_msg_age_s || m.t_s < tm.history_.at(id).anchor.t_s))
+        return ++rej.stale, false;
+      const TrackEstimate e = prior_at(tm, id, m.t_s);
+      track_ok = state_message_nis(e.x, e.P, m.z, m.sigma) <= chi2_gate(4, p.gate_prob);
+    }
+    if (const Buffered* uv = nearest_uv(tm, id, m.t_s)) {
+      ClaimedState c;
+      c.t_s = m.t_s;
+      c.p_m = m.z.head<2>();
+      c.v_mps = m.z.segment<2>(2);
+      c.a_mps2 = m.msg_a_mps2;
+      c.p_sigma_m = m.sigma(0);
+      c.v_sigma_mps = m.sigma(2);
+      c.a_sigma_mps2 = p.init_acc_sigma_mps2;
+      uv_ok = uv_crosscheck_nis(c, uv->t_s, uv->z(0), uv->sigma(0), uv->z(1), uv->sigma(1),
+                                uv->observer_p_m) <= chi2_gate(2, p.gate_prob);
+    }
+    SenderIntegrity& g = tm.integrity_[id];
+    const bool was_flagged = g.flagged;
+    const int change = g.record(track_ok && uv_ok, p.flag_after_failures, p.unflag_after_passes);
+    if (change > 0) ++tm.events_.flags_raised;
+    if (change < 0) ++tm.events_.flags_cleared;
+    if (!track_ok) return ++rej.gate_track, false;
+    if (!uv_ok) return ++rej.gate_uv, false;
+    if (was_flagged && g.flagged) return ++rej.flagged, false;
+    return true;
+  }
+
+  /// True when the own UV measurement m says the track is wrong: the track is stamped ahead of
+  /// every trusted time (a future message started it), or m is outside the restart gate.
+  static bool uv_contradicts(const TrackManager& tm, const TrackEstimate& cur, const Buffered& m,
+                             double clock_before_s) {
+    const TrackManagerParams& p = tm.params_;
+    if (cur.t_s > std::max(clock_before_s, m.t_s) + p.max_future_s) return true;
+    if (m.kind != kRangeBearing || m.t_s < cur.t_s) return false;
+    const TrackEstimate e = predict(cur, m.t_s, p.q_jerk);
+    return range_bearing_nis(e.p_m(), e.P.topLeftCorner<2, 2>(), m.z(0), m.sigma(0), m.z(1),
+                             m.sigma(1), m.observer_p_m) > chi2_gate(2, p.uv_restart_prob);
+  }
+
   static void add(TrackManager& tm, int id, const Buffered& m) {
+    const double clock_before = tm.clock_s_;
+    if (m.kind != kState) {
+      tm.clock_s_ = std::max(tm.clock_s_, m.t_s);  // own sensor: the receiver's clock
+      if (m.kind == kRangeBearing) tm.last_uv_[id] = m;
+    } else if (!admit_message(tm, id, m)) {
+      return;
+    }
     auto it = tm.tracks_.find(id);
+    if (it != tm.tracks_.end()) {
+      if (m.t_s - it->second.t_s > tm.params_.timeout_s) {
+        ++tm.events_.restart_gap;  // the filter would predict over the gap: start afresh
+        erase_track(tm, id);
+      } else if (m.kind != kState && uv_contradicts(tm, it->second, m, clock_before)) {
+        ++tm.events_.restart_uv;
+        erase_track(tm, id);
+      }
+      it = tm.tracks_.find(id);
+    }
     if (it == tm.tracks_.end()) {
       if (m.kind == kRange) {
-        ++tm.rejected_;
+        ++tm.rejections_.no_track;
         return;
       }
-      const TrackEstimate e = initialise(id, m, tm.params_);
-      tm.tracks_[id] = e;
-      tm.history_[id] = History{e, {}};
-      tm.last_update_s_[id] = m.t_s;
+      start_track(tm, id, m);
       return;
     }
     History& h = tm.history_[id];
@@ -97,16 +248,34 @@ struct TrackManager::Impl {
     } else if (m.t_s >= cur.t_s - tm.params_.max_msg_age_s && m.t_s >= h.anchor.t_s) {
       reprocess(tm, h, it->second, m);
     } else {
-      ++tm.rejected_;
+      ++tm.rejections_.stale;
       return;
     }
+    if (!covariance_ok(it->second.P) && m.kind != kRange) {
+      ++tm.events_.restart_numeric;  // never keep a covariance that lost definiteness
+      erase_track(tm, id);
+      start_track(tm, id, m);
+      return;
+    }
+    if (m.kind == kState) note_message(tm, id, m.t_s);
     tm.last_update_s_[id] = it->second.t_s;
-    const double keep_from = it->second.t_s - tm.params_.max_msg_age_s;
+    trim(tm, id, h, it->second.t_s);
+  }
+
+  /// Keep max_msg_age_s and at most max_buffered entries behind the track time.
+  static void trim(TrackManager& tm, int id, History& h, double track_t_s) {
+    const double keep_from = track_t_s - tm.params_.max_msg_age_s;
     std::size_t drop = 0;
     while (drop < h.entries.size() && h.entries[drop].t_s < keep_from) ++drop;
+    const std::size_t cap = static_cast<std::size_t>(tm.params_.max_buffered);
+    if (h.entries.size() - drop > cap) drop = h.entries.size() - cap;
     if (drop > 0) {
       h.anchor = h.entries[drop - 1].post;
       h.entries.erase(h.entries.begin(), h.entries.begin() + long(drop));
+    }
+    auto mt = tm.msg_times_.find(id);
+    if (mt != tm.msg_times_.end()) {  // older stamps are rejected as stale anyway
+      mt->second.erase(mt->second.begin(), mt->second.lower_bound(h.anchor.t_s));
     }
   }
 
@@ -159,11 +328,12 @@ TrackManager::TrackManager(const TrackManagerParams& params) : params_(params) {
 void TrackManager::update_range_bearing(const RangeBearingMeasurement& z) {
   UVSWARM_CHECK(z.id >= 0, "id = " << z.id << " (allowed: >= 0)");
   check_finite("t_s", z.t_s);
-  check_nonnegative("range_m", z.range_m);
-  check_positive("range_sigma_m", z.range_sigma_m);
+  check_range("range_m", z.range_m, 0.0, kMaxRange_m);
+  check_range("range_sigma_m", z.range_sigma_m, 0.0, kMaxRange_m, true, false);
   check_finite("bearing_rad", z.bearing_rad);
-  check_positive("bearing_sigma_rad", z.bearing_sigma_rad);
-  check_all_finite("observer_p_m", z.observer_p_m);
+  check_range("bearing_sigma_rad", z.bearing_sigma_rad, 0.0, kTwoPi, true, false);
+  check_magnitude("observer_p_m.x", z.observer_p_m.x(), kMaxCoord_m);
+  check_magnitude("observer_p_m.y", z.observer_p_m.y(), kMaxCoord_m);
   Buffered m;
   m.kind = Impl::kRangeBearing;
   m.t_s = z.t_s;
@@ -177,9 +347,10 @@ void TrackManager::update_range_only(int id, double t_s, double range_m, double 
                                      const Vec2& observer_p_m) {
   UVSWARM_CHECK(id >= 0, "id = " << id << " (allowed: >= 0)");
   check_finite("t_s", t_s);
-  check_nonnegative("range_m", range_m);
-  check_positive("range_sigma_m", range_sigma_m);
-  check_all_finite("observer_p_m", observer_p_m);
+  check_range("range_m", range_m, 0.0, kMaxRange_m);
+  check_range("range_sigma_m", range_sigma_m, 0.0, kMaxRange_m, true, false);
+  check_magnitude("observer_p_m.x", observer_p_m.x(), kMaxCoord_m);
+  check_magnitude("observer_p_m.y", observer_p_m.y(), kMaxCoord_m);
   Buffered m;
   m.kind = Impl::kRange;
   m.t_s = t_s;
@@ -192,9 +363,11 @@ void TrackManager::update_range_only(int id, double t_s, double range_m, double 
 void TrackManager::update_state_message(const StateMessage& msg) {
   UVSWARM_CHECK(msg.sender_id >= 0, "sender_id = " << msg.sender_id << " (allowed: >= 0)");
   check_finite("timestamp_s", msg.timestamp_s);
-  check_all_finite("p_m", msg.p_m);
-  check_all_finite("v_mps", msg.v_mps);
-  check_all_finite("a_mps2", msg.a_mps2);
+  for (int k = 0; k < 2; ++k) {
+    check_magnitude(k ? "p_m.y" : "p_m.x", msg.p_m(k), kMaxCoord_m);
+    check_magnitude(k ? "v_mps.y" : "v_mps.x", msg.v_mps(k), kMaxSpeed_mps);
+    check_magnitude(k ? "a_mps2.y" : "a_mps2.x", msg.a_mps2(k), kMaxSpeed_mps);
+  }
   Buffered m;
   m.kind = Impl::kState;
   m.t_s = msg.timestamp_s;
@@ -205,17 +378,42 @@ void TrackManager::update_state_message(const StateMessage& msg) {
   Impl::add(*this, msg.sender_id, m);
 }
 
+void TrackManager::update_state_message(const StateMessage& msg, double receiver_t_s) {
+  check_finite("receiver_t_s", receiver_t_s);
+  clock_s_ = std::max(clock_s_, receiver_t_s);
+  update_state_message(msg);
+}
+
 void TrackManager::drop_stale(double t_s) {
   check_finite("t_s", t_s);
+  clock_s_ = std::max(clock_s_, t_s);
   for (auto it = last_update_s_.begin(); it != last_update_s_.end();) {
-    if (t_s - it->second > params_.timeout_s) {
-      tracks_.erase(it->first);
-      history_.erase(it->first);
-      it = last_update_s_.erase(it);
+    // not updated for timeout_s, or stamped ahead of the clock (never true for admitted data)
+    if (t_s - it->second > params_.timeout_s || it->second > t_s + params_.max_future_s) {
+      const int id = it->first;
+      ++it;
+      Impl::erase_track(*this, id);
     } else {
       ++it;
     }
   }
+}
+
+bool TrackManager::is_flagged(int id) const {
+  const auto it = integrity_.find(id);
+  return it != integrity_.end() && it->second.flagged;
+}
+
+std::vector<int> TrackManager::flagged_ids() const {
+  std::vector<int> out;
+  for (const auto& kv : integrity_)
+    if (kv.second.flagged) out.push_back(kv.first);
+  return out;
+}
+
+double TrackManager::last_message_s(int id) const {
+  const auto it = integrity_.find(id);
+  return it == integrity_.end() ? -HUGE_VAL : it->second.last_applied_s;
 }
 
 bool TrackManager::has(int id) const { return tracks_.count(id) != 0; }
@@ -242,8 +440,13 @@ PredictedTrajectory TrackManager::predict_trajectory(int id, double t_s, double 
                                                      double dt_s) const {
   check_nonnegative("horizon_s", horizon_s);
   check_positive("dt_s", dt_s);
+  const double steps = std::floor(horizon_s / dt_s + 1e-9);
+  UVSWARM_CHECK(steps < double(kMaxTrajectorySamples),
+                "horizon_s / dt_s = " << horizon_s << " / " << dt_s << " gives " << steps + 1
+                                      << " samples (allowed: at most " << kMaxTrajectorySamples
+                                      << ")");
   TrackEstimate e = estimate(id, t_s);
-  const std::size_t n = std::size_t(std::floor(horizon_s / dt_s + 1e-9)) + 1;
+  const std::size_t n = std::size_t(steps) + 1;
   PredictedTrajectory tr;
   tr.t0_s = t_s;
   tr.dt_s = dt_s;

@@ -7,10 +7,13 @@
 /// The API below is the contract the simulator and planners code against; the UKF work
 /// implements it (cpp/src/track_manager.cpp) and may add members, not change these.
 #include <Eigen/Core>
+#include <cmath>
 #include <map>
+#include <set>
 #include <vector>
 
 #include "uvswarm/fence.hpp"
+#include "uvswarm/message_gate.hpp"
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/types.hpp"
 
@@ -32,12 +35,28 @@ struct RangeBearingMeasurement {
 
 struct TrackManagerParams {
   double q_jerk = 1.0;            ///< white-jerk spectral density [m²/s⁵]
-  double timeout_s = 2.0;         ///< drop a track not updated for this long [s]
+  double timeout_s = 2.0;         ///< drop a track not updated for this long, and restart it
+                                  ///< after a longer gap, (0, 60] s
   double init_vel_sigma_mps = 5.0;
   double init_acc_sigma_mps2 = 3.0;
   double msg_pos_sigma_m = 0.3;   ///< noise of a broadcast position [m]
   double msg_vel_sigma_mps = 0.1; ///< noise of a broadcast velocity [m/s]
-  double max_msg_age_s = 0.5;     ///< messages older than this (vs. track time) are rejected
+  double max_msg_age_s = 0.5;     ///< messages older than this (vs. track time) are rejected,
+                                  ///< [0, 60] s
+  // --- message integrity and numerics (docs/threat-model.md, docs/algorithm.md section 4b) ---
+  /// State messages stamped more than this after the receiver's clock are rejected, [0, 10] s.
+  double max_future_s = 0.1;
+  /// At most this many measurements buffered per track for out-of-sequence re-filtering
+  /// (bounds the cost of one late measurement to O(max_buffered)), [1, 10000].
+  int max_buffered = 256;
+  /// Chi-square probability of the state-message gates (track: 4 dof, UV cross-check: 2 dof),
+  /// (0, 1]; 1 switches the gates off.
+  double gate_prob = 0.999;
+  /// Chi-square probability of the gate of the own UV range/bearing against the track; a UV
+  /// measurement outside it restarts the track from UV (the track was poisoned), (0, 1].
+  double uv_restart_prob = 0.99999;
+  int flag_after_failures = 3;    ///< consecutive gate failures that flag a sender, [1, 1000]
+  int unflag_after_passes = 10;   ///< consecutive passes that clear the flag, [1, 1000]
   void validate() const;
 };
 
@@ -65,7 +84,14 @@ class TrackManager {
   /// update; track time - max_msg_age_s <= t < track time -> inserted in time order and the
   /// buffered later measurements re-filtered (== in-order result; reprocessed_count());
   /// older, or before the track's creation -> rejected, counted in rejected_count().
+  /// Integrity checks before a message is applied (counted per reason in rejections()): stamped
+  /// more than max_future_s after the receiver's clock (the newest own UV measurement,
+  /// drop_stale() or receiver_t_s time), a timestamp already applied for that sender
+  /// (replay / duplicate), outside the chi-square track gate, inconsistent with the own UV
+  /// range/bearing of that neighbour, or from a flagged sender.
   void update_state_message(const StateMessage& msg);
+  /// Same, with the receiver's clock at delivery (advances the clock first).
+  void update_state_message(const StateMessage& msg, double receiver_t_s);
   /// Drops tracks whose last update is older than timeout_s at time t.
   void drop_stale(double t_s);
   bool has(int id) const;
@@ -79,7 +105,18 @@ class TrackManager {
   // --- added by the ukf work (see docs/algorithm.md section 4, "Out-of-sequence data") ---
   /// Measurements not applied: older than max_msg_age_s behind the track time, older than the
   /// track's creation, or range-only for an unknown id (a range alone cannot place a track).
-  std::size_t rejected_count() const { return rejected_; }
+  std::size_t rejected_count() const { return rejections_.total(); }
+  /// Rejections by reason (rejected_count() is their total).
+  const RejectionCounts& rejections() const { return rejections_; }
+  /// Track restarts (gap, poisoned, numeric) and flag changes.
+  const TrackEventCounts& track_events() const { return events_; }
+  /// True while `id`'s state messages keep failing the gates (tracked by UV only).
+  bool is_flagged(int id) const;
+  std::vector<int> flagged_ids() const;
+  /// Time of the newest state message applied for `id` (-inf if none).
+  double last_message_s(int id) const;
+  /// Receiver clock: newest own-measurement / drop_stale / delivery time (-inf before any).
+  double clock_s() const { return clock_s_; }
   /// Out-of-sequence measurements (older than the track, within max_msg_age_s) applied by
   /// re-filtering from the buffered snapshot just before them.
   std::size_t reprocessed_count() const { return reprocessed_; }
@@ -106,7 +143,12 @@ class TrackManager {
   std::map<int, TrackEstimate> tracks_;  ///< filter state per neighbour id (time = last update)
   std::map<int, double> last_update_s_;
   std::map<int, History> history_;
-  std::size_t rejected_ = 0;
+  std::map<int, SenderIntegrity> integrity_;  ///< gate record per sender (survives track drops)
+  std::map<int, std::set<double>> msg_times_;  ///< applied state-message stamps in the window
+  std::map<int, Buffered> last_uv_;            ///< newest own range+bearing per id
+  double clock_s_ = -HUGE_VAL;
+  RejectionCounts rejections_;
+  TrackEventCounts events_;
   std::size_t reprocessed_ = 0;
 };
 

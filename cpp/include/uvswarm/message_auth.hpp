@@ -1,0 +1,83 @@
+#pragma once
+/// @file message_auth.hpp
+/// @brief Authenticated state messages: a per-sender sequence number and an HMAC-SHA256 tag
+/// over a canonical byte encoding, keyed by a per-swarm pre-shared key (OpenSSL libcrypto; no
+/// home-made cryptography). See docs/threat-model.md for the key model and message size.
+///
+/// Canonical payload (kPayloadBytes = 69 bytes, little-endian, IEEE-754 binary64):
+///   u8 version (= 1) | i32 sender_id | u64 seq | f64 timestamp_s |
+///   f64 p_x | f64 p_y | f64 v_x | f64 v_y | f64 a_x | f64 a_y
+/// Wire message = payload + 32-byte tag (kWireBytes = 101 bytes).
+/// A receiver (MessageVerifier) rejects, in this order: an id not on the swarm roster, a tag
+/// that does not verify (constant-time compare), a sequence number already seen or older than
+/// the anti-replay window (64 numbers behind the newest, the IPsec/DTLS sliding window). The
+/// window is advanced only by messages whose tag verified, so forgeries cannot poison it.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "uvswarm/fence.hpp"
+
+namespace uvswarm {
+
+constexpr std::size_t kPayloadBytes = 69;
+constexpr std::size_t kMacBytes = 32;
+constexpr std::size_t kWireBytes = kPayloadBytes + kMacBytes;
+constexpr int kReplayWindow = 64;
+
+using Mac = std::array<std::uint8_t, kMacBytes>;
+using SwarmKey = std::vector<std::uint8_t>;  ///< 16..1024 bytes (32 recommended)
+
+/// A StateMessage as sent on the air: payload fields + sequence number + tag.
+struct SignedStateMessage {
+  StateMessage msg;
+  std::uint64_t seq = 0;  ///< per-sender, strictly increasing (one per broadcast)
+  Mac mac{};
+};
+
+/// The canonical byte encoding the tag covers (see the file comment).
+std::array<std::uint8_t, kPayloadBytes> canonical_payload(const StateMessage& msg,
+                                                         std::uint64_t seq);
+/// HMAC-SHA256(key, canonical_payload(msg, seq)). Throws std::invalid_argument for a key
+/// shorter than 16 or longer than 1024 bytes.
+Mac compute_mac(const SwarmKey& key, const StateMessage& msg, std::uint64_t seq);
+SignedStateMessage sign_message(const SwarmKey& key, const StateMessage& msg, std::uint64_t seq);
+/// The simulator's per-swarm key: SHA-256("uvswarm swarm key v1" || seed, little-endian).
+/// Deterministic for reproducible runs; a deployment provisions a random key out of band.
+SwarmKey derive_swarm_key(std::uint64_t seed);
+
+enum class AuthResult { Ok = 0, UnknownSender = 1, BadMac = 2, ReusedSeq = 3 };
+
+struct AuthCounts {
+  std::size_t accepted = 0;
+  std::size_t unknown_sender = 0;
+  std::size_t bad_mac = 0;
+  std::size_t reused_seq = 0;  ///< already seen, or older than the anti-replay window
+  std::size_t rejected() const { return unknown_sender + bad_mac + reused_seq; }
+};
+
+/// One receiver's verifier: the swarm key, the roster of sender ids and a sliding anti-replay
+/// window per sender. Value type; not shared between threads.
+class MessageVerifier {
+ public:
+  MessageVerifier(SwarmKey key, const std::vector<int>& roster);
+  /// Checks m; on Ok the sender's window records m.seq. Counts every outcome.
+  AuthResult verify(const SignedStateMessage& m);
+  const AuthCounts& counts() const { return counts_; }
+
+ private:
+  struct Window {
+    std::uint64_t newest = 0;
+    std::uint64_t seen = 0;  ///< bit i: newest - i already accepted
+    bool any = false;
+  };
+  SwarmKey key_;
+  std::set<int> roster_;
+  std::map<int, Window> windows_;
+  AuthCounts counts_;
+};
+
+}  // namespace uvswarm

@@ -1,0 +1,108 @@
+/// @file message_auth.cpp
+/// @brief HMAC-SHA256 state-message authentication (message_auth.hpp) on OpenSSL libcrypto.
+#include "uvswarm/message_auth.hpp"
+
+#include <openssl/crypto.h>
+#include <openssl/evp.h>
+#include <openssl/hmac.h>
+#include <openssl/sha.h>
+
+#include <cstring>
+
+#include "uvswarm/check.hpp"
+
+namespace uvswarm {
+namespace {
+
+void put_u64(std::uint8_t* out, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) out[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
+void put_f64(std::uint8_t* out, double d) {
+  std::uint64_t bits = 0;
+  static_assert(sizeof(bits) == sizeof(d), "binary64 expected");
+  std::memcpy(&bits, &d, sizeof(d));
+  put_u64(out, bits);
+}
+
+void check_key(const SwarmKey& key) {
+  UVSWARM_CHECK(key.size() >= 16 && key.size() <= 1024,
+                "swarm key has " << key.size() << " bytes (allowed: [16, 1024])");
+}
+
+}  // namespace
+
+std::array<std::uint8_t, kPayloadBytes> canonical_payload(const StateMessage& msg,
+                                                         std::uint64_t seq) {
+  std::array<std::uint8_t, kPayloadBytes> b{};
+  b[0] = 1;  // version
+  const auto id = static_cast<std::uint32_t>(msg.sender_id);
+  for (int i = 0; i < 4; ++i) b[1 + i] = static_cast<std::uint8_t>(id >> (8 * i));
+  put_u64(&b[5], seq);
+  const double f[7] = {msg.timestamp_s, msg.p_m.x(),    msg.p_m.y(),   msg.v_mps.x(),
+                       msg.v_mps.y(),   msg.a_mps2.x(), msg.a_mps2.y()};
+  for (int k = 0; k < 7; ++k) put_f64(&b[13 + 8 * k], f[k]);
+  return b;
+}
+
+Mac compute_mac(const SwarmKey& key, const StateMessage& msg, std::uint64_t seq) {
+  check_key(key);
+  const auto payload = canonical_payload(msg, seq);
+  Mac mac{};
+  unsigned int len = 0;
+  const unsigned char* ok = HMAC(EVP_sha256(), key.data(), static_cast<int>(key.size()),
+                                 payload.data(), payload.size(), mac.data(), &len);
+  UVSWARM_CHECK_DOMAIN(ok != nullptr && len == kMacBytes, "HMAC-SHA256 failed (OpenSSL)");
+  return mac;
+}
+
+SignedStateMessage sign_message(const SwarmKey& key, const StateMessage& msg,
+                                std::uint64_t seq) {
+  return SignedStateMessage{msg, seq, compute_mac(key, msg, seq)};
+}
+
+SwarmKey derive_swarm_key(std::uint64_t seed) {
+  static const char tag[] = "uvswarm swarm key v1";
+  std::uint8_t buf[sizeof(tag) - 1 + 8];
+  std::memcpy(buf, tag, sizeof(tag) - 1);
+  put_u64(buf + sizeof(tag) - 1, seed);
+  SwarmKey key(SHA256_DIGEST_LENGTH);
+  SHA256(buf, sizeof(buf), key.data());
+  return key;
+}
+
+MessageVerifier::MessageVerifier(SwarmKey key, const std::vector<int>& roster)
+    : key_(std::move(key)), roster_(roster.begin(), roster.end()) {
+  check_key(key_);
+}
+
+AuthResult MessageVerifier::verify(const SignedStateMessage& m) {
+  if (!roster_.count(m.msg.sender_id)) {
+    ++counts_.unknown_sender;
+    return AuthResult::UnknownSender;
+  }
+  const Mac expect = compute_mac(key_, m.msg, m.seq);
+  if (CRYPTO_memcmp(expect.data(), m.mac.data(), kMacBytes) != 0) {
+    ++counts_.bad_mac;
+    return AuthResult::BadMac;
+  }
+  Window& w = windows_[m.msg.sender_id];
+  if (w.any && m.seq <= w.newest) {
+    const std::uint64_t back = w.newest - m.seq;
+    if (back >= std::uint64_t(kReplayWindow) || ((w.seen >> back) & 1ULL)) {
+      ++counts_.reused_seq;
+      return AuthResult::ReusedSeq;
+    }
+    w.seen |= 1ULL << back;
+  } else {
+    const std::uint64_t shift = w.any ? m.seq - w.newest : 0;
+    w.seen = shift >= 64 ? 0 : (w.seen << shift);
+    w.seen |= 1ULL;
+    w.newest = m.seq;
+    w.any = true;
+  }
+  ++counts_.accepted;
+  return AuthResult::Ok;
+}
+
+}  // namespace uvswarm
