@@ -210,7 +210,7 @@ def test_gap_at_the_longest_timeout_is_stable() -> None:
 
 
 def test_out_of_sequence_window_is_bounded() -> None:
-    p = uvswarm.TrackManagerParams(max_msg_age_s=60.0, max_buffered=16)
+    p = uvswarm.TrackManagerParams(max_msg_age_s=60.0, timeout_s=60.0, max_buffered=16)
     tm = uvswarm.TrackManager(p)
     n = 2000
     tm.update_state_message(msg(1, 0.0, [0.0, 0.0], [1.0, 0.0]))
