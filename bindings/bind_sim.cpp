@@ -88,6 +88,8 @@ DroneConfig parse_drone(const py::handle& h, std::size_t k) {
   s.get("v0_mps", d.v0_mps);
   s.get("radius_m", d.radius_m);
   s.get("cooperative", d.cooperative);
+  s.get("transceiver_fault", d.transceiver_fault);
+  s.get("adversary", d.adversary);
   s.finish();
   return d;
 }
@@ -174,6 +176,19 @@ SimConfig parse_config(const py::dict& d) {
     s.get("bearing_sigma_rad", c.sensing.bearing_sigma_rad);
     s.get("noisy", c.sensing.noisy);
   });
+  section(top, "faults", [&](Section& s) {
+    FaultConfig& f = c.faults;
+    s.get("authenticate", f.authenticate);
+    s.get("dropout_prob", f.dropout_prob);
+    s.get("dropout_duration_s", f.dropout_duration_s);
+    s.get("range_bias_m", f.range_bias_m);
+    s.get("range_bias_sigma_m", f.range_bias_sigma_m);
+    s.get("uv_only_margin_m", f.uv_only_margin_m);
+    s.get("degraded_speed_factor", f.degraded_speed_factor);
+    s.get("forge_offset_m", f.forge_offset_m);
+    s.get("replay_lag_s", f.replay_lag_s);
+    s.get("future_offset_s", f.future_offset_s);
+  });
   section(top, "tracking", [&](Section& s) {
     s.get("q_jerk", c.tracking.q_jerk);
     s.get("timeout_s", c.tracking.timeout_s);
@@ -182,6 +197,12 @@ SimConfig parse_config(const py::dict& d) {
     s.get("msg_pos_sigma_m", c.tracking.msg_pos_sigma_m);
     s.get("msg_vel_sigma_mps", c.tracking.msg_vel_sigma_mps);
     s.get("max_msg_age_s", c.tracking.max_msg_age_s);
+    s.get("max_future_s", c.tracking.max_future_s);
+    s.get("max_buffered", c.tracking.max_buffered);
+    s.get("gate_prob", c.tracking.gate_prob);
+    s.get("uv_restart_prob", c.tracking.uv_restart_prob);
+    s.get("flag_after_failures", c.tracking.flag_after_failures);
+    s.get("unflag_after_passes", c.tracking.unflag_after_passes);
   });
   top.finish();
   return c;
@@ -243,6 +264,9 @@ py::dict to_dict(const SimResult& r) {
   }
   out["pred_err_horizon"] = ph;
   out["wall_time_s"] = r.wall_time_s;
+  py::dict counters;
+  for (const auto& kv : r.counters) counters[py::str(kv.first)] = kv.second;
+  out["counters"] = counters;
   out["t_end_s"] = r.t_end_s;
   out["all_arrived"] = r.all_arrived;
   return out;

@@ -72,12 +72,17 @@ SwarmKey derive_swarm_key(std::uint64_t seed) {
 }
 
 MessageVerifier::MessageVerifier(SwarmKey key, const std::vector<int>& roster)
-    : key_(std::move(key)), roster_(roster.begin(), roster.end()) {
+    : MessageVerifier(std::move(key),
+                      std::make_shared<const std::set<int>>(roster.begin(), roster.end())) {}
+
+MessageVerifier::MessageVerifier(SwarmKey key, std::shared_ptr<const std::set<int>> roster)
+    : key_(std::move(key)), roster_(std::move(roster)) {
   check_key(key_);
+  UVSWARM_CHECK(roster_ != nullptr, "roster must not be null");
 }
 
 AuthResult MessageVerifier::verify(const SignedStateMessage& m) {
-  if (!roster_.count(m.msg.sender_id)) {
+  if (!roster_->count(m.msg.sender_id)) {
     ++counts_.unknown_sender;
     return AuthResult::UnknownSender;
   }

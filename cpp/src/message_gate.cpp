@@ -39,11 +39,11 @@ double chi2_gate(int dof, double prob) {
 
 double state_message_nis(const Eigen::Matrix<double, 6, 1>& x, const Eigen::Matrix<double, 6, 6>& P,
                          const Eigen::Vector4d& z, const Eigen::Vector4d& sigma) {
-  const Eigen::Vector4d nu = z - x.head<4>();
-  Eigen::Matrix4d S = P.topLeftCorner<4, 4>();
-  S.diagonal() += sigma.cwiseProduct(sigma);
-  const Eigen::Matrix4d Ss = 0.5 * (S + S.transpose());
-  Eigen::LLT<Eigen::Matrix4d> llt(Ss);
+  const Eigen::Vector2d nu = z.head<2>() - x.head<2>();
+  Eigen::Matrix2d S = P.topLeftCorner<2, 2>();
+  S.diagonal() += sigma.head<2>().cwiseProduct(sigma.head<2>());
+  const Eigen::Matrix2d Ss = 0.5 * (S + S.transpose());
+  Eigen::LLT<Eigen::Matrix2d> llt(Ss);
   if (llt.info() != Eigen::Success || !nu.allFinite()) {
     return std::numeric_limits<double>::infinity();
   }

@@ -47,6 +47,11 @@ void validate_drones(const std::vector<DroneConfig>& drones, const KinematicLimi
     check_finite(field("drones", k, "heading0_rad").c_str(), d.heading0_rad);
     check_positive(field("drones", k, "radius_m").c_str(), d.radius_m);
     check_range(field("drones", k, "v0_mps").c_str(), d.v0_mps, lim.v_min_mps, lim.v_max_mps);
+    (void)parse_transceiver_fault(d.transceiver_fault, field("drones", k, "transceiver_fault"));
+    (void)parse_adversary(d.adversary, field("drones", k, "adversary"));
+    UVSWARM_CHECK(d.cooperative || d.adversary == "none",
+                  field("drones", k, "adversary") << " = '" << d.adversary
+                                                  << "': a non-cooperative drone never broadcasts");
     UVSWARM_CHECK(d.cooperative || d.v0_mps > 0.0,
                   field("drones", k, "v0_mps") << " = " << d.v0_mps
                                                << ": a non-cooperative drone flies at v0, which "
@@ -72,7 +77,8 @@ void SimConfig::validate() const {
   with_prefix("threat", [&] { threat.validate(); });
   with_prefix("link", [&] { link.validate(); });
   with_prefix("tracking", [&] { tracking.validate(); });
-  check_nonnegative("comms.latency_s", comms.latency_s);
+  check_range("comms.latency_s", comms.latency_s, 0.0, 10.0);
+  with_prefix("faults", [&] { faults.validate(); });
   check_range("comms.loss_prob", comms.loss_prob, 0.0, 1.0);
   with_prefix("sensing.channels", [&] { sensing.channels.validate(); });
   with_prefix("sensing.ranging_channel",

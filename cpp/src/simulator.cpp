@@ -13,12 +13,15 @@
 #include <utility>
 
 #include "uvswarm/check.hpp"
+#include "uvswarm/faults.hpp"
 #include "uvswarm/fence.hpp"
+#include "uvswarm/message_auth.hpp"
 #include "uvswarm/planner.hpp"
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/sensing.hpp"
 #include "uvswarm/spatial_index.hpp"
 #include "uvswarm/track_manager.hpp"
+#include "broadcast.hpp"
 #include "contact_monitor.hpp"
 #include "worker_pool.hpp"
 
@@ -49,7 +52,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct PendingMessage {
   double deliver_s = 0.0;
-  StateMessage msg;
+  SignedStateMessage msg;
 };
 
 /// A horizon prediction waiting for the truth at step `due_step`.
@@ -62,8 +65,10 @@ struct PendingPrediction {
 
 /// Everything one drone owns. Phase 1 of drone i writes only its own Agent.
 struct Agent {
-  explicit Agent(const TrackManagerParams& tp) : tracks(tp) {}
+  Agent(const TrackManagerParams& tp, MessageVerifier v) : tracks(tp), verifier(std::move(v)) {}
   TrackManager tracks;
+  MessageVerifier verifier;                  ///< HMAC tag + anti-replay window per sender
+  std::size_t malformed = 0;                 ///< authentic messages with out-of-range values
   std::map<int, LinkStateMachine> links;     ///< per neighbour id
   std::map<int, ThreatState> threats;        ///< hysteresis memory per neighbour id
   PlannerMemory memory;
@@ -108,7 +113,8 @@ const SimConfig& validated(const SimConfig& c) {
 
 struct Simulator::Impl {
   explicit Impl(const SimConfig& c)
-      : cfg(validated(c)), sensor(cfg), grid(cfg.zones.R3_m), contacts(cfg), pool(cfg.threads) {}
+      : cfg(validated(c)), sensor(cfg), grid(cfg.zones.R3_m), contacts(cfg), pool(cfg.threads),
+        broadcast(cfg) {}
 
   SimConfig cfg;
   std::unique_ptr<Planner> planner;
@@ -116,6 +122,8 @@ struct Simulator::Impl {
   SpatialGrid grid;
   detail::ContactMonitor contacts;
   detail::WorkerPool pool;
+  detail::Broadcaster broadcast;
+  TrackManagerParams track_params;  ///< cfg.tracking with the window widened for the latency
   int k = 0;              ///< current step index, t = k·dt
   int k_max = 0;          ///< last step index (t_max)
   std::size_t n = 0;
@@ -138,6 +146,8 @@ struct Simulator::Impl {
   void sense(std::size_t i, Agent& a, std::mt19937_64& rng);
   void deliver(Agent& a, double t_s);
   void assess_and_plan(std::size_t i, Agent& a);
+  bool degraded_neighbour(std::size_t i, const Agent& a, int id, std::size_t j) const;
+  void add_counters();
   void noncooperative_command(std::size_t i, Agent& a);
   void check_horizon_predictions(std::size_t i, Agent& a);
   void phase2(std::size_t i);
@@ -158,13 +168,18 @@ void Simulator::Impl::init() {
   positions.resize(n);
   active.assign(n, 1);
   agents.reserve(n);
+  // A message is at most latency old on arrival: the window and timeout must cover it.
+  track_params = cfg.tracking;
+  const double age = cfg.comms.latency_s + 2.0 * cfg.dt_s;
+  track_params.max_msg_age_s = std::min(60.0, std::max(track_params.max_msg_age_s, age));
+  track_params.timeout_s = std::min(60.0, std::max(track_params.timeout_s, age));
   for (std::size_t i = 0; i < n; ++i) {
     const DroneConfig& d = cfg.drones[i];
     state[i].p_m = d.start_m;
     state[i].heading_rad = d.heading0_rad;
     state[i].v_mps = d.v0_mps;
     state[i].omega_radps = 0.0;
-    agents.emplace_back(cfg.tracking);
+    agents.emplace_back(track_params, broadcast.make_verifier());
     index_of[d.id] = i;
     by_id.push_back(i);
   }
@@ -209,26 +224,28 @@ void Simulator::Impl::sense(std::size_t i, Agent& a, std::mt19937_64& rng) {
             [&](int x, int y) { return cfg.drones[x].id < cfg.drones[y].id; });
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   a.seen.clear();
+  const bool i_ranges = broadcast.fault(i) != TransceiverFault::NoRanging;
   for (int j : a.neighbours) {
     const DroneConfig& dj = cfg.drones[j];
-    const auto z = sensor.measure(dj.id, state[i].p_m, state[j].p_m, t_s, rng);
-    if (!z) continue;
-    const Zone zone = classify_zone(z->range_m, cfg.zones);
+    // A failed ranging receiver (i) or UV beacon (j) gives no range; the lambda2 link then
+    // follows the true distance (faults.hpp).
+    const bool ranged = i_ranges && broadcast.fault(j) != TransceiverFault::Unrangeable;
+    auto z = ranged ? sensor.measure(dj.id, state[i].p_m, state[j].p_m, t_s, rng)
+                    : std::optional<RangeBearingMeasurement>{};
+    if (ranged && !z) continue;
+    if (z) z->range_m = std::max(1e-3, z->range_m + broadcast.range_bias_m(i));
+    const Zone zone =
+        classify_zone(z ? z->range_m : (state[j].p_m - state[i].p_m).norm(), cfg.zones);
     LinkStateMachine& link = a.links[dj.id];
     link.update(zone, t_s, cfg.link);
     a.seen.push_back(dj.id);
-    a.tracks.update_range_bearing(*z);
+    if (z) a.tracks.update_range_bearing(*z);
     // Non-cooperative drones carry a UV beacon (they can be ranged) but never broadcast.
-    if (!dj.cooperative || !link.can_exchange(zone)) continue;
+    const auto& out = broadcast.outgoing(static_cast<std::size_t>(j));
+    if (!out || !link.can_exchange(zone)) continue;
     if (cfg.comms.loss_prob > 0.0 && u01(rng) < cfg.comms.loss_prob) continue;
-    PendingMessage m;
-    m.deliver_s = t_s + cfg.comms.latency_s;
-    m.msg.sender_id = dj.id;
-    m.msg.timestamp_s = t_s;
-    m.msg.p_m = state[j].p_m;
-    m.msg.v_mps = state[j].velocity();
-    m.msg.a_mps2 = accel_mps2[j];
-    a.inbox.push_back(m);
+    if (link_dropped(cfg.seed, cfg.drones[i].id, dj.id, t_s, cfg.faults)) continue;
+    a.inbox.push_back(PendingMessage{t_s + cfg.comms.latency_s, *out});
   }
   // Links of neighbours not sensed this step see them out of range (and time out).
   for (auto it = a.links.begin(); it != a.links.end();) {
@@ -247,7 +264,14 @@ void Simulator::Impl::sense(std::size_t i, Agent& a, std::mt19937_64& rng) {
 void Simulator::Impl::deliver(Agent& a, double t_s) {
   const double eps = 1e-9 * cfg.dt_s;
   while (!a.inbox.empty() && a.inbox.front().deliver_s <= t_s + eps) {
-    a.tracks.update_state_message(a.inbox.front().msg);
+    const SignedStateMessage& m = a.inbox.front().msg;
+    if (!cfg.faults.authenticate || a.verifier.verify(m) == AuthResult::Ok) {
+      try {
+        a.tracks.update_state_message(m.msg, t_s);
+      } catch (const std::invalid_argument&) {
+        ++a.malformed;  // an authentic sender with absurd values: never trusted, never fatal
+      }
+    }
     a.inbox.pop_front();
   }
 }
@@ -277,6 +301,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
                       t_s, cfg.horizon_s, cfg.dt_s);
   a.tracks_out.clear();
   int max_threat = 0;
+  bool slow = broadcast.fault(i) == TransceiverFault::NoRanging;
   for (int id : a.tracks.ids()) {
     const std::size_t j = index_of.at(id);
     const TrackEstimate est = a.tracks.estimate(id, t_s);
@@ -287,6 +312,9 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     nt.a_mps2 = est.a_mps2();
     nt.pos_cov_m2 = est.P.block<2, 2>(0, 0);
     nt.radius_m = cfg.drones[j].radius_m;
+    const bool degraded = degraded_neighbour(i, a, id, j);
+    if (degraded) nt.radius_m += cfg.faults.uv_only_margin_m;  // one source only: wider margin
+    if (degraded && (nt.p_m - s.p_m).norm() <= cfg.zones.R2_m) slow = true;
     nt.prediction = a.tracks.predict_trajectory(id, t_s, cfg.horizon_s, cfg.dt_s);
     const ClosestApproach ca = closest_approach(self_pred, nt.prediction, cfg.threat_sigma_scale);
     auto prev = a.threats.find(id);
@@ -332,10 +360,53 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   const auto t1 = std::chrono::steady_clock::now();
   a.plan_time_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
   a.v_cmd_mps = out.v_cmd_mps;
+  if (slow) a.v_cmd_mps = std::min(a.v_cmd_mps, cfg.faults.degraded_speed_factor * cfg.limits.v_max_mps);
   a.omega_cmd_radps = out.omega_cmd_radps;
   a.status = static_cast<std::int8_t>(out.status);
   if (out.diag.replanned) {
     a.events.push_back(SimEvent{t_s, cfg.drones[i].id, -1, EventKind::Replan, 1.0});
+  }
+}
+
+/// True when neighbour `id` (config index j) is tracked by one source only: by messages alone
+/// (own ranging or its beacon failed), or by UV alone while the link is up (its messages are
+/// lost, late or failing the gates: TrackManager flagged it).
+bool Simulator::Impl::degraded_neighbour(std::size_t i, const Agent& a, int id,
+                                         std::size_t j) const {
+  if (broadcast.fault(i) == TransceiverFault::NoRanging ||
+      broadcast.fault(j) == TransceiverFault::Unrangeable)
+    return true;
+  if (!cfg.drones[j].cooperative) return false;  // never broadcasts: the planner knows
+  if (a.tracks.is_flagged(id)) return true;
+  const auto l = a.links.find(id);
+  const bool connected = l != a.links.end() && l->second.state == LinkState::Connected;
+  return connected && t() - a.tracks.last_message_s(id) > track_params.max_msg_age_s + cfg.dt_s;
+}
+
+/// Sums every receiver's message counters into the record (SimResult::counters).
+void Simulator::Impl::add_counters() {
+  auto& c = rec.counters;
+  for (const Agent& a : agents) {
+    const AuthCounts& au = a.verifier.counts();
+    const RejectionCounts& r = a.tracks.rejections();
+    const TrackEventCounts& e = a.tracks.track_events();
+    c["auth_accepted"] += au.accepted;
+    c["auth_bad_mac"] += au.bad_mac;
+    c["auth_unknown_sender"] += au.unknown_sender;
+    c["auth_reused_seq"] += au.reused_seq;
+    c["msg_malformed"] += a.malformed;
+    c["rej_stale"] += r.stale;
+    c["rej_future"] += r.future;
+    c["rej_duplicate"] += r.duplicate;
+    c["rej_gate_track"] += r.gate_track;
+    c["rej_gate_uv"] += r.gate_uv;
+    c["rej_flagged"] += r.flagged;
+    c["rej_no_track"] += r.no_track;
+    c["restart_gap"] += e.restart_gap;
+    c["restart_uv"] += e.restart_uv;
+    c["restart_numeric"] += e.restart_numeric;
+    c["flags_raised"] += e.flags_raised;
+    c["flags_cleared"] += e.flags_cleared;
   }
 }
 
@@ -443,6 +514,7 @@ void Simulator::step() {
   if (m.finished()) return;
   for (std::size_t i = 0; i < m.n; ++i) m.positions[i] = m.state[i].p_m;
   m.grid.build(m.positions, m.active);
+  m.broadcast.build(m.k, m.t(), m.state, m.accel_mps2, m.active);
   m.pool.parallel_for(m.n, [&](std::size_t i) { m.phase1(i); });
   m.record_sample(true);
   m.merge_events();
@@ -459,6 +531,7 @@ SimResult Simulator::run() {
   m.finalised = true;
   m.record_sample(false);
   m.rec.t_end_s = m.t();
+  m.add_counters();
   m.rec.all_arrived = std::none_of(m.active.begin(), m.active.end(), [](auto f) { return f; });
   std::stable_sort(m.rec.events.begin(), m.rec.events.end(),
                    [](const SimEvent& a, const SimEvent& b) {

@@ -117,7 +117,7 @@ struct TrackManager::Impl {
   static void start_track(TrackManager& tm, int id, const Buffered& m) {
     const TrackEstimate e = initialise(id, m, tm.params_);
     tm.tracks_[id] = e;
-    tm.history_[id] = History{e, {}};
+    tm.history_[id] = History{e, {}, m.kind != kState};
     tm.last_update_s_[id] = m.t_s;
     if (m.kind == kState) note_message(tm, id, m.t_s);
   }
@@ -174,7 +174,7 @@ struct TrackManager::Impl {
           (m.t_s < cur.t_s - p.max_msg_age_s || m.t_s < tm.history_.at(id).anchor.t_s))
         return ++rej.stale, false;
       const TrackEstimate e = prior_at(tm, id, m.t_s);
-      track_ok = state_message_nis(e.x, e.P, m.z, m.sigma) <= chi2_gate(4, p.gate_prob);
+      track_ok = state_message_nis(e.x, e.P, m.z, m.sigma) <= chi2_gate(2, p.gate_prob);
     }
     if (const Buffered* uv = nearest_uv(tm, id, m.t_s)) {
       ClaimedState c;
@@ -200,12 +200,16 @@ struct TrackManager::Impl {
   }
 
   /// True when the own UV measurement m says the track is wrong: the track is stamped ahead of
-  /// every trusted time (a future message started it), or m is outside the restart gate.
-  static bool uv_contradicts(const TrackManager& tm, const TrackEstimate& cur, const Buffered& m,
-                             double clock_before_s) {
+  /// every trusted time (a future message started it), or it was started by messages alone (no
+  /// UV yet: nothing could cross-check them) and m is outside the restart gate. Tracks with UV
+  /// history are not restarted: UV ranging has heavy tails (photon counts near the detection
+  /// limit), and the UKF update absorbs an outlier at lower cost than a restart.
+  static bool uv_contradicts(const TrackManager& tm, int id, const TrackEstimate& cur,
+                             const Buffered& m, double clock_before_s) {
     const TrackManagerParams& p = tm.params_;
     if (cur.t_s > std::max(clock_before_s, m.t_s) + p.max_future_s) return true;
-    if (m.kind != kRangeBearing || m.t_s < cur.t_s) return false;
+    if (m.kind != kRangeBearing || m.t_s < cur.t_s || tm.history_.at(id).uv_seen)
+      return false;
     const TrackEstimate e = predict(cur, m.t_s, p.q_jerk);
     return range_bearing_nis(e.p_m(), e.P.topLeftCorner<2, 2>(), m.z(0), m.sigma(0), m.z(1),
                              m.sigma(1), m.observer_p_m) > chi2_gate(2, p.uv_restart_prob);
@@ -224,7 +228,7 @@ struct TrackManager::Impl {
       if (m.t_s - it->second.t_s > tm.params_.timeout_s) {
         ++tm.events_.restart_gap;  // the filter would predict over the gap: start afresh
         erase_track(tm, id);
-      } else if (m.kind != kState && uv_contradicts(tm, it->second, m, clock_before)) {
+      } else if (m.kind != kState && uv_contradicts(tm, id, it->second, m, clock_before)) {
         ++tm.events_.restart_uv;
         erase_track(tm, id);
       }
@@ -258,6 +262,7 @@ struct TrackManager::Impl {
       return;
     }
     if (m.kind == kState) note_message(tm, id, m.t_s);
+    if (m.kind != kState) h.uv_seen = true;
     tm.last_update_s_[id] = it->second.t_s;
     trim(tm, id, h, it->second.t_s);
   }

@@ -25,6 +25,10 @@ class DroneSpec:
     speed_mps: float = 0.0
     radius_m: float = 0.5
     cooperative: bool = True  # False: a non-cooperative intruder (no broadcast, flies straight)
+    # failed transceiver: "none" | "no_broadcast" | "no_ranging" | "unrangeable"
+    transceiver_fault: str = "none"
+    # adversarial broadcasts: "none" | "forge" | "replay" | "future" | "outsider"
+    adversary: str = "none"
 
 
 @dataclass(frozen=True)
@@ -66,6 +70,28 @@ class CommsSpec:
     loss_prob: float = 0.0
 
 
+TRANSCEIVER_FAULTS = ("none", "no_broadcast", "no_ranging", "unrangeable")
+ADVERSARIES = ("none", "forge", "replay", "future", "outsider")
+
+
+@dataclass(frozen=True)
+class FaultsSpec:
+    """Fault / attack injection and the degraded mode (docs/threat-model.md): message
+    authentication, seeded link drop-outs, UV ranging bias, margins and speed when degraded,
+    and the adversaries' parameters."""
+
+    authenticate: bool = True
+    dropout_prob: float = 0.0  # per link and slot of dropout_duration_s
+    dropout_duration_s: float = 1.0
+    range_bias_m: float = 0.0
+    range_bias_sigma_m: float = 0.0  # per observer, drawn once from the run seed
+    uv_only_margin_m: float = 0.5
+    degraded_speed_factor: float = 0.7
+    forge_offset_m: float = 15.0
+    replay_lag_s: float = 2.0
+    future_offset_s: float = 1000.0
+
+
 @dataclass(frozen=True)
 class Scenario:
     name: str
@@ -81,6 +107,7 @@ class Scenario:
     fence: FenceSpec = field(default_factory=FenceSpec)
     limits: LimitsSpec = field(default_factory=LimitsSpec)
     comms: CommsSpec = field(default_factory=CommsSpec)
+    faults: FaultsSpec = field(default_factory=FaultsSpec)
     # per-planner parameter overrides, e.g. {"uavf": {"mu1": 6.0}}
     planner_params: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
     # workspace bounds (xmin, ymin, xmax, ymax) for the global planner; None = from geometry

@@ -10,7 +10,7 @@ import math
 from collections.abc import Sequence
 from typing import Callable, Optional
 
-from .scenario import PolygonSpec, Scenario
+from .scenario import ADVERSARIES, TRANSCEIVER_FAULTS, PolygonSpec, Scenario
 
 Locate = Optional[Callable[[str], Optional[int]]]
 
@@ -85,7 +85,8 @@ def _check_settings(c: _Checker, sc: Scenario) -> None:
     c.range(lim.a_min_mps2, "limits.a_min_mps2", -math.inf, 0.0, hi_open=True, unit=" m/s²")
     c.range(lim.a_max_mps2, "limits.a_max_mps2", 0.0, lo_open=True, unit=" m/s²")
     c.range(lim.omega_max_radps, "limits.omega_max_radps", 0.0, lo_open=True, unit=" rad/s")
-    c.range(sc.comms.latency_s, "comms.latency_s", 0.0, unit=" s")
+    c.range(sc.comms.latency_s, "comms.latency_s", 0.0, 10.0, unit=" s")
+    _check_faults(c, sc)
     c.range(sc.comms.loss_prob, "comms.loss_prob", 0.0, 1.0, hi_open=True)
     if sc.bounds_m is not None:
         if len(sc.bounds_m) != 4:
@@ -93,6 +94,21 @@ def _check_settings(c: _Checker, sc: Scenario) -> None:
         x0, y0, x1, y1 = (c.finite(b, f"bounds_m[{i}]") for i, b in enumerate(sc.bounds_m))
         if not (x0 < x1 and y0 < y1):
             raise c.fail("bounds_m", f"needs xmin < xmax and ymin < ymax (got {sc.bounds_m})")
+
+
+def _check_faults(c: _Checker, sc: Scenario) -> None:
+    f = sc.faults
+    if not isinstance(f.authenticate, bool):
+        raise c.fail("faults.authenticate", f"must be true or false (got {f.authenticate!r})")
+    c.range(f.dropout_prob, "faults.dropout_prob", 0.0, 1.0)
+    c.range(f.dropout_duration_s, "faults.dropout_duration_s", 0.0, 60.0, lo_open=True, unit=" s")
+    c.range(f.range_bias_m, "faults.range_bias_m", -100.0, 100.0, unit=" m")
+    c.range(f.range_bias_sigma_m, "faults.range_bias_sigma_m", 0.0, 100.0, unit=" m")
+    c.range(f.uv_only_margin_m, "faults.uv_only_margin_m", 0.0, 10.0, unit=" m")
+    c.range(f.degraded_speed_factor, "faults.degraded_speed_factor", 0.0, 1.0, lo_open=True)
+    c.range(f.forge_offset_m, "faults.forge_offset_m", 0.0, 1e4, unit=" m")
+    c.range(f.replay_lag_s, "faults.replay_lag_s", 0.0, 60.0, lo_open=True, unit=" s")
+    c.range(f.future_offset_s, "faults.future_offset_s", 0.0, 1e9, lo_open=True, unit=" s")
 
 
 def _inside_bounds(sc: Scenario, p: tuple[float, float]) -> bool:
@@ -122,6 +138,14 @@ def _check_drones(c: _Checker, sc: Scenario) -> None:
         c.range(d.radius_m, f"{key}.radius_m", 0.0, lo_open=True, unit=" m")
         if not isinstance(d.cooperative, bool):
             raise c.fail(f"{key}.cooperative", f"must be true or false (got {d.cooperative!r})")
+        for name, allowed in (("transceiver_fault", TRANSCEIVER_FAULTS),
+                              ("adversary", ADVERSARIES)):
+            if getattr(d, name) not in allowed:
+                raise c.fail(f"{key}.{name}", f"must be one of {', '.join(allowed)} "
+                             f"(got {getattr(d, name)!r})")
+        if d.adversary != "none" and not d.cooperative:
+            raise c.fail(f"{key}.adversary", "a non-cooperative drone never broadcasts: "
+                         "adversary must be 'none'")
         dist = math.dist(s, g)
         if dist <= sc.goal_radius_m:
             raise c.fail(f"{key}.goal_m", f"must be farther than goal_radius_m = "

@@ -22,6 +22,7 @@ from .scenario import (
     CircleSpec,
     CommsSpec,
     DroneSpec,
+    FaultsSpec,
     FenceSpec,
     LimitsSpec,
     PolygonSpec,
@@ -165,7 +166,7 @@ def _field_names(cls: type) -> list[str]:
 
 
 _SIMPLE_TOP = ("dt_s", "t_max_s", "goal_radius_m", "safety_margin_m", "horizon_s")
-_TOP_KEYS = ("name", "description", *_SIMPLE_TOP, "bounds_m", "fence", "limits", "comms",
+_TOP_KEYS = ("name", "description", *_SIMPLE_TOP, "bounds_m", "fence", "limits", "comms", "faults",
              "planner_params", "drones", "circles", "polygons")
 
 
@@ -190,7 +191,19 @@ def _read_drone(rd: _Reader, raw: Any, key: str) -> DroneSpec:
             kw[n] = rd.number(tab[n], f"{key}.{n}")
     if "cooperative" in tab:
         kw["cooperative"] = rd.boolean(tab["cooperative"], f"{key}.cooperative")
+    for n in ("transceiver_fault", "adversary"):
+        if n in tab:
+            kw[n] = rd.string(tab[n], f"{key}.{n}")
     return DroneSpec(**kw)
+
+
+def _read_faults(rd: _Reader, raw: Any) -> FaultsSpec:
+    tab = rd.table(raw, "faults", _field_names(FaultsSpec))
+    kw: dict[str, Any] = {n: rd.number(v, f"faults.{n}") for n, v in tab.items()
+                          if n != "authenticate"}
+    if "authenticate" in tab:
+        kw["authenticate"] = rd.boolean(tab["authenticate"], "faults.authenticate")
+    return FaultsSpec(**kw)
 
 
 def _read_circle(rd: _Reader, raw: Any, key: str) -> CircleSpec:
@@ -255,6 +268,8 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<scenario>",
     for n, cls in (("fence", FenceSpec), ("limits", LimitsSpec), ("comms", CommsSpec)):
         if n in data:
             kw[n] = _read_floats(rd, data[n], n, cls)
+    if "faults" in data:
+        kw["faults"] = _read_faults(rd, data["faults"])
     if "planner_params" in data:
         kw["planner_params"] = _read_planner_params(rd, data["planner_params"])
     if "bounds_m" in data:
@@ -334,7 +349,7 @@ def dumps_scenario(sc: Scenario) -> str:
     out += [f"{n} = {_val(float(getattr(sc, n)))}" for n in _SIMPLE_TOP]
     if sc.bounds_m is not None:
         out.append(f"bounds_m = {_val(tuple(float(b) for b in sc.bounds_m))}")
-    for n in ("fence", "limits", "comms"):
+    for n in ("fence", "limits", "comms", "faults"):
         out += ["", f"[{n}]", *_flat_table(getattr(sc, n))]
     for planner, params in sc.planner_params.items():
         out += ["", f"[planner_params.{_key(planner)}]"]

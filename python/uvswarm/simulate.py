@@ -19,7 +19,7 @@ import numpy as np
 
 from . import _core
 from .result import Result, events_from_arrays
-from .scenario import Scenario
+from .scenario import FaultsSpec, Scenario
 
 logger = logging.getLogger(__name__)
 
@@ -52,7 +52,14 @@ _SECTIONS: Dict[str, Tuple[str, ...]] = {
         "msg_pos_sigma_m",
         "msg_vel_sigma_mps",
         "max_msg_age_s",
+        "max_future_s",
+        "max_buffered",
+        "gate_prob",
+        "uv_restart_prob",
+        "flag_after_failures",
+        "unflag_after_passes",
     ),
+    "faults": tuple(f.name for f in dataclasses.fields(FaultsSpec)),
 }
 
 #: Short aliases for the most used section keys.
@@ -100,6 +107,7 @@ _SCENARIO_NESTED: Dict[str, Tuple[str, str]] = {
     "comms__loss_prob": ("comms", "loss_prob"),
     **{f"zones__{k}": ("fence", k) for k in _SECTIONS["zones"]},
     **{f"limits__{k}": ("limits", k) for k in _SECTIONS["limits"]},
+    **{f"faults__{k}": ("faults", k) for k in _SECTIONS["faults"]},
 }
 
 
@@ -159,6 +167,8 @@ def scenario_config(
                 "v0_mps": float(d.speed_mps),
                 "radius_m": float(d.radius_m),
                 "cooperative": bool(d.cooperative),
+                "transceiver_fault": str(d.transceiver_fault),
+                "adversary": str(d.adversary),
             }
             for d in s.drones
         ],
@@ -175,6 +185,7 @@ def scenario_config(
         "zones": {"R1_m": s.fence.R1_m, "R2_m": s.fence.R2_m, "R3_m": s.fence.R3_m},
         "limits": {k: float(getattr(s.limits, k)) for k in _SECTIONS["limits"]},
         "comms": {"latency_s": float(s.comms.latency_s), "loss_prob": float(s.comms.loss_prob)},
+        "faults": {f.name: getattr(s.faults, f.name) for f in dataclasses.fields(s.faults)},
         "planner": planner,
         "planner_params": {k: float(v) for k, v in dict(s.planner_params.get(planner, {})).items()},
         "seed": int(seed),

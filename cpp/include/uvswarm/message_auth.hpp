@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <set>
 #include <vector>
 
@@ -64,6 +65,8 @@ struct AuthCounts {
 class MessageVerifier {
  public:
   MessageVerifier(SwarmKey key, const std::vector<int>& roster);
+  /// Shares one roster between many receivers (the simulator: one verifier per drone).
+  MessageVerifier(SwarmKey key, std::shared_ptr<const std::set<int>> roster);
   /// Checks m; on Ok the sender's window records m.seq. Counts every outcome.
   AuthResult verify(const SignedStateMessage& m);
   const AuthCounts& counts() const { return counts_; }
@@ -75,7 +78,7 @@ class MessageVerifier {
     bool any = false;
   };
   SwarmKey key_;
-  std::set<int> roster_;
+  std::shared_ptr<const std::set<int>> roster_;
   std::map<int, Window> windows_;
   AuthCounts counts_;
 };

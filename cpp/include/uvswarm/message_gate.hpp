@@ -6,9 +6,12 @@
 ///
 /// Two independent tests, both normalised innovations squared (NIS) against a chi-square
 /// quantile at probability `gate_prob` (Bar-Shalom, Li & Kirubarajan 2001, Sec. 5.4.2):
-///  1. track gate (4 dof): nu = z - H x(t), S = H P(t) H^T + R, z = [p, v] of the message and
-///     x(t), P(t) the track predicted to the message time (the CA model is linear, so this is the
-///     UKF's own innovation, exact);
+///  1. track gate (2 dof, position): nu = p - H x(t), S = H P(t) H^T + R_p, p the message's
+///     position and x(t), P(t) the track predicted to the message time (the CA model is linear,
+///     so this is the UKF's own innovation, exact). Velocity is not gated: an agile drone's
+///     acceleration jumps (up to v omega_max, tens of m/s^2) move its velocity far outside a
+///     white-jerk prediction between two honest messages; a velocity lie shows in the next
+///     positions;
 ///  2. UV cross-check (2 dof): the claimed state carried to the time t_uv of the receiver's own
 ///     UV range/bearing of that neighbour, p* = p + v dt + a dt^2 / 2, against that measurement:
 ///     nu = [r - |p* - o|, wrap(b - atan2(p* - o))], S = J Sigma* J^T + diag(sr^2, sb^2), J the
@@ -61,8 +64,8 @@ struct SenderIntegrity {
 /// (Boost.Math); prob = 1 gives +inf (gate off).
 double chi2_gate(int dof, double prob);
 
-/// Test 1: NIS of a state message z = [p, v] (sigma per component) against the track (x, P)
-/// already predicted to the message time.
+/// Test 1: NIS of the position part of a state message z = [p, v] (sigma per component)
+/// against the track (x, P) already predicted to the message time (2 dof).
 double state_message_nis(const Eigen::Matrix<double, 6, 1>& x, const Eigen::Matrix<double, 6, 6>& P,
                          const Eigen::Vector4d& z, const Eigen::Vector4d& sigma);
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "uvswarm/channel.hpp"
+#include "uvswarm/faults.hpp"
 #include "uvswarm/fence.hpp"
 #include "uvswarm/kinematics.hpp"
 #include "uvswarm/obstacles.hpp"
@@ -29,11 +30,18 @@ struct DroneConfig {
   double v0_mps = 0.0;           ///< initial speed; cruise speed of a non-cooperative drone
   double radius_m = 0.5;         ///< body radius [m]
   bool cooperative = true;       ///< false: flies straight to goal at v0, no broadcast, no avoid
+  /// Failed transceiver (faults.hpp): none | no_broadcast | no_ranging | unrangeable.
+  std::string transceiver_fault = "none";
+  /// Adversarial broadcasts (faults.hpp): none | forge | replay | future | outsider.
+  std::string adversary = "none";
 };
 
 /// State-message link over lambda2.
 struct CommsConfig {
-  double latency_s = 0.0;  ///< delivery delay of a state message [s], >= 0
+  /// Delivery delay of a state message, [0, 10] s. The receivers' out-of-sequence window is
+  /// max(tracking.max_msg_age_s, latency_s + 2 dt_s) and their track timeout at least
+  /// latency_s + 2 dt_s, so a late message is applied, never silently dropped.
+  double latency_s = 0.0;
   double loss_prob = 0.0;  ///< independent loss probability per message, [0, 1]
 };
 
@@ -67,6 +75,7 @@ struct SimConfig {
   CommsConfig comms;
   SensingConfig sensing;
   TrackManagerParams tracking;
+  FaultConfig faults;  ///< drop-outs, ranging bias, authentication, attack and degraded mode
   /// k in closest_approach(..., sigma_scale): shrink d_min by k x 1-sigma of the neighbour.
   double threat_sigma_scale = 1.0;
   /// Own predicted motion for the closest approach: false = hold the current course (straight

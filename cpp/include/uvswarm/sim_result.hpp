@@ -4,6 +4,8 @@
 /// UKF estimation / horizon-prediction errors. Observation only: nothing here feeds back.
 #include <cstdint>
 #include <string>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace uvswarm {
@@ -65,6 +67,9 @@ struct SimResult {
   std::vector<PredErrorRow> pred_err;
   std::vector<PredHorizonRow> pred_err_horizon;
   double wall_time_s = 0.0;          ///< wall time of the whole run [s]
+  /// Message-integrity counters summed over receivers (auth_*, rej_*, restart_*, flags_*;
+  /// docs/threat-model.md), filled by run().
+  std::map<std::string, std::uint64_t> counters;
   double t_end_s = 0.0;
   bool all_arrived = false;
 };

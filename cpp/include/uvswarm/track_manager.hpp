@@ -49,7 +49,7 @@ struct TrackManagerParams {
   /// At most this many measurements buffered per track for out-of-sequence re-filtering
   /// (bounds the cost of one late measurement to O(max_buffered)), [1, 10000].
   int max_buffered = 256;
-  /// Chi-square probability of the state-message gates (track: 4 dof, UV cross-check: 2 dof),
+  /// Chi-square probability of the state-message gates (track position: 2 dof, UV cross-check: 2 dof),
   /// (0, 1]; 1 switches the gates off.
   double gate_prob = 0.999;
   /// Chi-square probability of the gate of the own UV range/bearing against the track; a UV
@@ -138,6 +138,7 @@ class TrackManager {
   struct History {
     TrackEstimate anchor;
     std::vector<Buffered> entries;
+    bool uv_seen = false;  ///< an own range(+bearing) measurement has been applied
   };
   TrackManagerParams params_;
   std::map<int, TrackEstimate> tracks_;  ///< filter state per neighbour id (time = last update)
