@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Atmosphere', 'BoundingCircle', 'CaUkf2D', 'CaUkf3D', 'ChannelModel', 'ChannelParams', 'ChannelSet', 'CircleObstacle', 'ClosestApproach', 'DroneState', 'EVENT_KINDS', 'GlobalPathParams', 'KinematicLimits', 'LinkParams', 'LinkState', 'LinkStateMachine', 'NeighbourTrack', 'NlosGeometry', 'Obstacles', 'ParamInfo', 'PlanDiagnostics', 'PlanInput', 'PlanOutput', 'PlanStatus', 'Planner', 'PlannerMemory', 'PolygonObstacle', 'PredictedTrajectory', 'RangeBearingMeasurement', 'RangeEstimate', 'SampledPath', 'SetupInput', 'SpatialGrid', 'StateMessage', 'SweepBackend', 'ThreatParams', 'ThreatState', 'TrackEstimate', 'TrackManager', 'TrackManagerParams', 'Zone', 'ZoneRadii', 'arc_step', 'arc_step_exact', 'assess_threat', 'bounding_circle', 'ca_Q', 'ca_phi', 'classify_zone', 'closest_approach', 'detection_range_m', 'expected_signal_counts', 'extrapolate_arc', 'extrapolate_constant_acceleration', 'first_contact_time', 'first_obstacle_contact_time', 'make_planner', 'may_overlap', 'measure_range', 'path_is_clear', 'phase_function', 'plan_global_path', 'planner_names', 'pt_for_detection_range_W', 'range_from_counts', 'range_from_power', 'range_from_power_numeric', 'received_power', 'run_simulation', 'saturate_command', 'seed_form_range', 'to_sampled_path', 'validate_sim_config', 'wrap_angle', 'zone_radii_from_channels']
+__all__: list[str] = ['Atmosphere', 'AuthCounts', 'BoundingCircle', 'CaUkf2D', 'CaUkf3D', 'ChannelModel', 'ChannelParams', 'ChannelSet', 'CircleObstacle', 'ClosestApproach', 'DroneState', 'EVENT_KINDS', 'GlobalPathParams', 'KinematicLimits', 'LinkParams', 'LinkState', 'LinkStateMachine', 'MessageVerifier', 'NeighbourTrack', 'NlosGeometry', 'Obstacles', 'PAYLOAD_BYTES', 'ParamInfo', 'PlanDiagnostics', 'PlanInput', 'PlanOutput', 'PlanStatus', 'Planner', 'PlannerMemory', 'PolygonObstacle', 'PredictedTrajectory', 'RangeBearingMeasurement', 'RangeEstimate', 'RejectionCounts', 'SampledPath', 'SetupInput', 'SignedStateMessage', 'SpatialGrid', 'StateMessage', 'SweepBackend', 'ThreatParams', 'ThreatState', 'TrackEstimate', 'TrackEventCounts', 'TrackManager', 'TrackManagerParams', 'WIRE_BYTES', 'Zone', 'ZoneRadii', 'arc_step', 'arc_step_exact', 'assess_threat', 'bounding_circle', 'ca_Q', 'ca_phi', 'canonical_payload', 'classify_zone', 'closest_approach', 'compute_mac', 'derive_swarm_key', 'detection_range_m', 'expected_signal_counts', 'extrapolate_arc', 'extrapolate_constant_acceleration', 'first_contact_time', 'first_obstacle_contact_time', 'make_planner', 'may_overlap', 'measure_range', 'path_is_clear', 'phase_function', 'plan_global_path', 'planner_names', 'pt_for_detection_range_W', 'range_from_counts', 'range_from_power', 'range_from_power_numeric', 'received_power', 'run_simulation', 'saturate_command', 'seed_form_range', 'sign_message', 'to_sampled_path', 'validate_sim_config', 'wrap_angle', 'zone_radii_from_channels']
 class DroneState:
     """
     Planar drone state in the inertial frame {E}.
@@ -830,9 +830,21 @@ class TrackManagerParams:
     """
     TrackManager parameters (validated).
     """
-    def __init__(self, q_jerk: typing.SupportsFloat | typing.SupportsIndex = 1.0, timeout_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, init_vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 5.0, init_acc_sigma_mps2: typing.SupportsFloat | typing.SupportsIndex = 3.0, msg_pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, msg_vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, max_msg_age_s: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
+    def __init__(self, q_jerk: typing.SupportsFloat | typing.SupportsIndex = 1.0, timeout_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, init_vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 5.0, init_acc_sigma_mps2: typing.SupportsFloat | typing.SupportsIndex = 3.0, msg_pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, msg_vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, max_msg_age_s: typing.SupportsFloat | typing.SupportsIndex = 0.5, max_future_s: typing.SupportsFloat | typing.SupportsIndex = 0.1, max_buffered: typing.SupportsInt | typing.SupportsIndex = 256, gate_prob: typing.SupportsFloat | typing.SupportsIndex = 0.999, uv_restart_prob: typing.SupportsFloat | typing.SupportsIndex = 0.99999, flag_after_failures: typing.SupportsInt | typing.SupportsIndex = 3, unflag_after_passes: typing.SupportsInt | typing.SupportsIndex = 10) -> None:
         ...
     def validate(self) -> None:
+        ...
+    @property
+    def flag_after_failures(self) -> int:
+        ...
+    @flag_after_failures.setter
+    def flag_after_failures(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_prob(self) -> float:
+        ...
+    @gate_prob.setter
+    def gate_prob(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def init_acc_sigma_mps2(self) -> float:
@@ -845,6 +857,18 @@ class TrackManagerParams:
         ...
     @init_vel_sigma_mps.setter
     def init_vel_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_buffered(self) -> int:
+        ...
+    @max_buffered.setter
+    def max_buffered(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_future_s(self) -> float:
+        ...
+    @max_future_s.setter
+    def max_future_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def max_msg_age_s(self) -> float:
@@ -875,6 +899,64 @@ class TrackManagerParams:
         ...
     @timeout_s.setter
     def timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unflag_after_passes(self) -> int:
+        ...
+    @unflag_after_passes.setter
+    def unflag_after_passes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uv_restart_prob(self) -> float:
+        ...
+    @uv_restart_prob.setter
+    def uv_restart_prob(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RejectionCounts:
+    """
+    Measurements not applied, by reason.
+    """
+    def total(self) -> int:
+        ...
+    @property
+    def duplicate(self) -> int:
+        ...
+    @property
+    def flagged(self) -> int:
+        ...
+    @property
+    def future(self) -> int:
+        ...
+    @property
+    def gate_track(self) -> int:
+        ...
+    @property
+    def gate_uv(self) -> int:
+        ...
+    @property
+    def no_track(self) -> int:
+        ...
+    @property
+    def stale(self) -> int:
+        ...
+class TrackEventCounts:
+    """
+    Track restarts and flag changes.
+    """
+    @property
+    def flags_cleared(self) -> int:
+        ...
+    @property
+    def flags_raised(self) -> int:
+        ...
+    @property
+    def restart_gap(self) -> int:
+        ...
+    @property
+    def restart_numeric(self) -> int:
+        ...
+    @property
+    def restart_uv(self) -> int:
         ...
 class RangeBearingMeasurement:
     """
@@ -961,9 +1043,15 @@ class TrackManager:
         ...
     def estimate(self, id: typing.SupportsInt | typing.SupportsIndex, t_s: typing.SupportsFloat | typing.SupportsIndex) -> TrackEstimate:
         ...
+    def flagged_ids(self) -> list[int]:
+        ...
     def has(self, id: typing.SupportsInt | typing.SupportsIndex) -> bool:
         ...
     def ids(self) -> list[int]:
+        ...
+    def is_flagged(self, id: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def last_message_s(self, id: typing.SupportsInt | typing.SupportsIndex) -> float:
         ...
     def predict_all(self, t_s: typing.SupportsFloat | typing.SupportsIndex, horizon_s: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> list[PredictedTrajectory]:
         """
@@ -979,7 +1067,12 @@ class TrackManager:
         ...
     def update_range_only(self, id: typing.SupportsInt | typing.SupportsIndex, t_s: typing.SupportsFloat | typing.SupportsIndex, range_m: typing.SupportsFloat | typing.SupportsIndex, range_sigma_m: typing.SupportsFloat | typing.SupportsIndex, observer_p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
         ...
-    def update_state_message(self, msg: StateMessage) -> None:
+    def update_state_message(self, msg: StateMessage, receiver_t_s: typing.Any = None) -> None:
+        """
+        Apply a broadcast state after the integrity checks (future stamp, replay, chi-square gates, flagged sender); receiver_t_s advances the receiver's clock first.
+        """
+    @property
+    def clock_s(self) -> float:
         ...
     @property
     def params(self) -> TrackManagerParams:
@@ -988,7 +1081,13 @@ class TrackManager:
     def rejected_count(self) -> int:
         ...
     @property
+    def rejections(self) -> RejectionCounts:
+        ...
+    @property
     def reprocessed_count(self) -> int:
+        ...
+    @property
+    def track_events(self) -> TrackEventCounts:
         ...
 class SampledPath:
     """
@@ -1438,6 +1537,51 @@ class SpatialGrid:
     @property
     def cell_m(self) -> float:
         ...
+class SignedStateMessage:
+    """
+    A state message + seq + HMAC tag.
+    """
+    mac: bytes
+    msg: StateMessage
+    def __init__(self, msg: StateMessage, seq: typing.SupportsInt | typing.SupportsIndex, mac: bytes) -> None:
+        ...
+    @property
+    def seq(self) -> int:
+        ...
+    @seq.setter
+    def seq(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class AuthCounts:
+    """
+    Verifier outcomes by reason.
+    """
+    def rejected(self) -> int:
+        ...
+    @property
+    def accepted(self) -> int:
+        ...
+    @property
+    def bad_mac(self) -> int:
+        ...
+    @property
+    def reused_seq(self) -> int:
+        ...
+    @property
+    def unknown_sender(self) -> int:
+        ...
+class MessageVerifier:
+    """
+    Receiver-side check: roster, HMAC tag, anti-replay window.
+    """
+    def __init__(self, key: bytes, roster: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> None:
+        ...
+    def verify(self, m: SignedStateMessage) -> str:
+        """
+        'ok', 'unknown_sender', 'bad_mac' or 'reused_seq' (counted).
+        """
+    @property
+    def counts(self) -> AuthCounts:
+        ...
 def arc_step(state: DroneState, v_mps: typing.SupportsFloat | typing.SupportsIndex, omega_radps: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> DroneState:
     """
     Seed G_B arc motion over dt at constant (v, omega).
@@ -1460,10 +1604,22 @@ def ca_phi(dt: typing.SupportsFloat | typing.SupportsIndex, dim: typing.Supports
     """
     Constant-acceleration transition matrix Phi(dt).
     """
+def canonical_payload(msg: StateMessage, seq: typing.SupportsInt | typing.SupportsIndex) -> bytes:
+    """
+    The 69 bytes the HMAC-SHA256 tag covers.
+    """
 def classify_zone(range_m: typing.SupportsFloat | typing.SupportsIndex, radii: ZoneRadii) -> Zone:
     ...
 def closest_approach(self_traj: PredictedTrajectory, other_traj: PredictedTrajectory, sigma_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> ClosestApproach:
     ...
+def compute_mac(key: bytes, msg: StateMessage, seq: typing.SupportsInt | typing.SupportsIndex) -> bytes:
+    """
+    HMAC-SHA256(key, canonical payload).
+    """
+def derive_swarm_key(seed: typing.SupportsInt | typing.SupportsIndex) -> bytes:
+    """
+    The simulator's deterministic per-swarm key for a run seed.
+    """
 def detection_range_m(channel: ChannelParams) -> float:
     ...
 def expected_signal_counts(channel: ChannelParams, power_W: typing.SupportsFloat | typing.SupportsIndex) -> float:
@@ -1532,6 +1688,8 @@ def seed_form_range(Pt_W: typing.SupportsFloat | typing.SupportsIndex, Ar_m2: ty
     """
     The seed's printed sqrt(X·W(X)), X = Pt·Ar·Ke/Pr (units do not close; comparison only).
     """
+def sign_message(key: bytes, msg: StateMessage, seq: typing.SupportsInt | typing.SupportsIndex) -> SignedStateMessage:
+    ...
 def to_sampled_path(traj: PredictedTrajectory) -> SampledPath:
     ...
 def validate_sim_config(config: dict) -> None:
@@ -1545,4 +1703,6 @@ def wrap_angle(angle_rad: typing.SupportsFloat | typing.SupportsIndex) -> float:
 def zone_radii_from_channels(channels: ChannelSet) -> ...:
     ...
 EVENT_KINDS: list = ['threat', 'replan', 'near_miss', 'collision', 'obstacle_collision', 'arrived']
+PAYLOAD_BYTES: int = 69
+WIRE_BYTES: int = 101
 __version__: str = '0.1.0'
