@@ -20,6 +20,7 @@ from .scenario import (
     CircleSpec,
     CommsSpec,
     DroneSpec,
+    FaultsSpec,
     FenceSpec,
     LimitsSpec,
     PolygonSpec,
@@ -230,7 +231,8 @@ def scenario_from_dict(d: Dict[str, Any]) -> Scenario:
     rest = {
         k: v
         for k, v in d.items()
-        if k not in ("drones", "circles", "polygons", "fence", "limits", "comms", "bounds_m")
+        if k not in ("drones", "circles", "polygons", "fence", "limits", "comms", "faults",
+                     "bounds_m")
     }
     return Scenario(
         **rest,
@@ -240,5 +242,6 @@ def scenario_from_dict(d: Dict[str, Any]) -> Scenario:
         fence=FenceSpec(**d["fence"]),
         limits=LimitsSpec(**d["limits"]),
         comms=CommsSpec(**d["comms"]),
+        faults=FaultsSpec(**d.get("faults", {})),  # absent in files written before faults
         bounds_m=None if bounds is None else tuple(float(b) for b in bounds),
     )
