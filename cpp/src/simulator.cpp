@@ -146,7 +146,8 @@ struct Simulator::Impl {
   void sense(std::size_t i, Agent& a, std::mt19937_64& rng);
   void deliver(Agent& a, double t_s);
   void assess_and_plan(std::size_t i, Agent& a);
-  bool degraded_neighbour(std::size_t i, const Agent& a, int id, std::size_t j) const;
+  bool degraded_neighbour(std::size_t i, const Agent& a, int id, std::size_t j,
+                          double dist_m) const;
   void add_counters();
   void noncooperative_command(std::size_t i, Agent& a);
   void check_horizon_predictions(std::size_t i, Agent& a);
@@ -312,9 +313,10 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     nt.a_mps2 = est.a_mps2();
     nt.pos_cov_m2 = est.P.block<2, 2>(0, 0);
     nt.radius_m = cfg.drones[j].radius_m;
-    const bool degraded = degraded_neighbour(i, a, id, j);
+    const double dist_m = (nt.p_m - s.p_m).norm();
+    const bool degraded = degraded_neighbour(i, a, id, j, dist_m);
     if (degraded) nt.radius_m += cfg.faults.uv_only_margin_m;  // one source only: wider margin
-    if (degraded && (nt.p_m - s.p_m).norm() <= cfg.zones.R2_m) slow = true;
+    if (degraded && dist_m <= cfg.zones.R2_m) slow = true;
     nt.prediction = a.tracks.predict_trajectory(id, t_s, cfg.horizon_s, cfg.dt_s);
     const ClosestApproach ca = closest_approach(self_pred, nt.prediction, cfg.threat_sigma_scale);
     auto prev = a.threats.find(id);
@@ -372,7 +374,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
 /// (own ranging or its beacon failed), or by UV alone while the link is up (its messages are
 /// lost, late or failing the gates: TrackManager flagged it).
 bool Simulator::Impl::degraded_neighbour(std::size_t i, const Agent& a, int id,
-                                         std::size_t j) const {
+                                         std::size_t j, double dist_m) const {
   if (broadcast.fault(i) == TransceiverFault::NoRanging ||
       broadcast.fault(j) == TransceiverFault::Unrangeable)
     return true;
@@ -380,7 +382,9 @@ bool Simulator::Impl::degraded_neighbour(std::size_t i, const Agent& a, int id,
   if (a.tracks.is_flagged(id)) return true;
   const auto l = a.links.find(id);
   const bool connected = l != a.links.end() && l->second.state == LinkState::Connected;
-  return connected && t() - a.tracks.last_message_s(id) > track_params.max_msg_age_s + cfg.dt_s;
+  // messages are expected only while connected and within R2 (LinkStateMachine::can_exchange)
+  return connected && dist_m <= cfg.zones.R2_m &&
+         t() - a.tracks.last_message_s(id) > track_params.max_msg_age_s + cfg.dt_s;
 }
 
 /// Sums every receiver's message counters into the record (SimResult::counters).
