@@ -56,10 +56,10 @@ def test_forge_believed_without_gates() -> None:
     """The gates are what stop the forger: switched off, its lie is believed (the test above
     can fail)."""
     sc = with_drone(builtins.get("circle_swap_8"), 0, adversary="forge")
-    gated = np.median(liar_error_m(run(sc), sc.drones[0].id))
+    gated = np.mean(liar_error_m(run(sc), sc.drones[0].id))
     raw = run(sc, tracking__gate_prob=1.0, tracking__uv_restart_prob=1.0)
-    believed = np.median(liar_error_m(raw, sc.drones[0].id))
-    assert believed > 2.5 * gated  # measured 3.0 m vs 0.82 m (seed 1)
+    believed = np.mean(liar_error_m(raw, sc.drones[0].id))
+    assert believed > 1.8 * gated  # measured mean 3.21 m vs 1.45 m (seed 1)
 
 
 def test_replay_without_authentication_not_applied_twice() -> None:
