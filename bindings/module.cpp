@@ -16,6 +16,7 @@ void bind_planner(py::module_& m);
 void bind_orca(py::module_& m);
 void bind_sim(py::module_& m);
 void bind_predict(py::module_& m);
+void bind_auth(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "uvswarm C++ core: UV channel and ranging, virtual fence, UKF, planners, simulator";
@@ -42,4 +43,5 @@ PYBIND11_MODULE(_core, m) {
   bind_orca(m);
   bind_sim(m);
   bind_predict(m);
+  bind_auth(m);
 }

@@ -22,6 +22,7 @@ from .scenario import (
     CircleSpec,
     CommsSpec,
     DroneSpec,
+    FaultsSpec,
     FenceSpec,
     LimitsSpec,
     PolygonSpec,
@@ -166,6 +167,7 @@ def _field_names(cls: type) -> list[str]:
 
 _SIMPLE_TOP = ("dt_s", "t_max_s", "goal_radius_m", "safety_margin_m", "horizon_s")
 _TOP_KEYS = ("name", "description", *_SIMPLE_TOP, "bounds_m", "fence", "limits", "comms",
+             "faults",
              "planner_params", "drones", "circles", "polygons", "predictor")
 #: Neighbour predictors a scenario may name (the C++ core's list when it is available).
 PREDICTORS = ("ca", "ct", "imm", "intent")
@@ -192,7 +194,19 @@ def _read_drone(rd: _Reader, raw: Any, key: str) -> DroneSpec:
             kw[n] = rd.number(tab[n], f"{key}.{n}")
     if "cooperative" in tab:
         kw["cooperative"] = rd.boolean(tab["cooperative"], f"{key}.cooperative")
+    for n in ("transceiver_fault", "adversary"):
+        if n in tab:
+            kw[n] = rd.string(tab[n], f"{key}.{n}")
     return DroneSpec(**kw)
+
+
+def _read_faults(rd: _Reader, raw: Any) -> FaultsSpec:
+    tab = rd.table(raw, "faults", _field_names(FaultsSpec))
+    kw: dict[str, Any] = {n: rd.number(v, f"faults.{n}") for n, v in tab.items()
+                          if n != "authenticate"}
+    if "authenticate" in tab:
+        kw["authenticate"] = rd.boolean(tab["authenticate"], "faults.authenticate")
+    return FaultsSpec(**kw)
 
 
 def _read_circle(rd: _Reader, raw: Any, key: str) -> CircleSpec:
@@ -262,6 +276,8 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<scenario>",
     for n, cls in (("fence", FenceSpec), ("limits", LimitsSpec), ("comms", CommsSpec)):
         if n in data:
             kw[n] = _read_floats(rd, data[n], n, cls)
+    if "faults" in data:
+        kw["faults"] = _read_faults(rd, data["faults"])
     if "planner_params" in data:
         kw["planner_params"] = _read_planner_params(rd, data["planner_params"])
     if "bounds_m" in data:
@@ -353,7 +369,7 @@ def dumps_scenario(sc: Scenario) -> str:
         out.append(f"bounds_m = {_val(tuple(float(b) for b in sc.bounds_m))}")
     if sc.predictor is not None:
         out.append(f"predictor = {_val(sc.predictor)}")
-    for n in ("fence", "limits", "comms"):
+    for n in ("fence", "limits", "comms", "faults"):
         out += ["", f"[{n}]", *_flat_table(getattr(sc, n))]
     for planner, params in sc.planner_params.items():
         out += ["", f"[planner_params.{_key(planner)}]"]
