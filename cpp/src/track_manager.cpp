@@ -51,7 +51,7 @@ namespace {
 /// covariance overflow or lose every significant digit of a 1 m measurement.
 constexpr double kMaxRange_m = 1e6;
 constexpr double kMaxCoord_m = 1e9;
-constexpr double kMaxSpeed_mps = 1e4;
+constexpr double kMaxMsgValue = 1e4;  // |v| [m/s] and |a| [m/s²] of a message
 
 /// Finite, positive diagonal and positive semi-definite (LDLT pivots >= -1e-9 max |P|).
 bool covariance_ok(const Mat6& P) {
@@ -165,12 +165,12 @@ struct TrackManager::Impl {
   /// The estimate just before time t in the buffered history, predicted to t.
   static TrackEstimate prior_at(const TrackManager& tm, int id, double t_s) {
     const TrackEstimate& cur = tm.tracks_.at(id);
-    if (t_s >= cur.t_s) return predict(cur, t_s, tm.params_.q_jerk);
+    if (t_s >= cur.t_s) return predict(cur, t_s, tm.params_.q_jerk, tm.params_);
     const History& h = tm.history_.at(id);
     const auto pos = std::upper_bound(h.entries.begin(), h.entries.end(), t_s,
                                       [](double t, const Buffered& b) { return t < b.t_s; });
     const TrackEstimate& e = pos == h.entries.begin() ? h.anchor : std::prev(pos)->post;
-    return predict(e, t_s, tm.params_.q_jerk);
+    return predict(e, t_s, tm.params_.q_jerk, tm.params_);
   }
 
   /// The own range+bearing of `id` nearest in time to t (within timeout_s), or null.
@@ -244,7 +244,7 @@ struct TrackManager::Impl {
     if (cur.t_s > std::max(clock_before_s, m.t_s) + p.max_future_s) return true;
     if (m.kind != kRangeBearing || m.t_s < cur.t_s || tm.history_.at(id).uv_seen)
       return false;
-    const TrackEstimate e = predict(cur, m.t_s, p.q_jerk);
+    const TrackEstimate e = predict(cur, m.t_s, p.q_jerk, p);
     return range_bearing_nis(e.p_m(), e.P.topLeftCorner<2, 2>(), m.z(0), m.sigma(0), m.z(1),
                              m.sigma(1), m.observer_p_m) > chi2_gate(2, p.uv_restart_prob);
   }
@@ -411,8 +411,8 @@ void TrackManager::update_state_message(const StateMessage& msg) {
   check_finite("timestamp_s", msg.timestamp_s);
   for (int k = 0; k < 2; ++k) {
     check_magnitude(k ? "p_m.y" : "p_m.x", msg.p_m(k), kMaxCoord_m);
-    check_magnitude(k ? "v_mps.y" : "v_mps.x", msg.v_mps(k), kMaxSpeed_mps);
-    check_magnitude(k ? "a_mps2.y" : "a_mps2.x", msg.a_mps2(k), kMaxSpeed_mps);
+    check_magnitude(k ? "v_mps.y" : "v_mps.x", msg.v_mps(k), kMaxMsgValue);
+    check_magnitude(k ? "a_mps2.y" : "a_mps2.x", msg.a_mps2(k), kMaxMsgValue);
   }
   Buffered m;
   m.kind = Impl::kState;

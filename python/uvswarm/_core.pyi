@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Atmosphere', 'AuthCounts', 'BoundingCircle', 'CaUkf2D', 'CaUkf3D', 'ChannelModel', 'ChannelParams', 'ChannelSet', 'CircleObstacle', 'ClosestApproach', 'DroneState', 'EVENT_KINDS', 'GlobalPathParams', 'KinematicLimits', 'LinkParams', 'LinkState', 'LinkStateMachine', 'MessageVerifier', 'NeighbourTrack', 'NlosGeometry', 'Obstacles', 'PAYLOAD_BYTES', 'ParamInfo', 'PlanDiagnostics', 'PlanInput', 'PlanOutput', 'PlanStatus', 'Planner', 'PlannerMemory', 'PolygonObstacle', 'PredictedTrajectory', 'RangeBearingMeasurement', 'RangeEstimate', 'RejectionCounts', 'SampledPath', 'SetupInput', 'SignedStateMessage', 'SpatialGrid', 'StateMessage', 'SweepBackend', 'ThreatParams', 'ThreatState', 'TrackEstimate', 'TrackEventCounts', 'TrackManager', 'TrackManagerParams', 'WIRE_BYTES', 'Zone', 'ZoneRadii', 'arc_step', 'arc_step_exact', 'assess_threat', 'bounding_circle', 'ca_Q', 'ca_phi', 'canonical_payload', 'classify_zone', 'closest_approach', 'compute_mac', 'derive_swarm_key', 'detection_range_m', 'expected_signal_counts', 'extrapolate_arc', 'extrapolate_constant_acceleration', 'first_contact_time', 'first_obstacle_contact_time', 'make_planner', 'may_overlap', 'measure_range', 'path_is_clear', 'phase_function', 'plan_global_path', 'planner_names', 'pt_for_detection_range_W', 'range_from_counts', 'range_from_power', 'range_from_power_numeric', 'received_power', 'run_simulation', 'saturate_command', 'seed_form_range', 'sign_message', 'to_sampled_path', 'validate_sim_config', 'wrap_angle', 'zone_radii_from_channels']
+__all__: list[str] = ['Atmosphere', 'AuthCounts', 'BoundingCircle', 'CaUkf2D', 'CaUkf3D', 'ChannelModel', 'ChannelParams', 'ChannelSet', 'CircleObstacle', 'ClosestApproach', 'CtraUkf', 'CtrvUkf', 'DroneState', 'EVENT_KINDS', 'GlobalPathParams', 'Imm', 'Intent', 'KinematicLimits', 'LinkParams', 'LinkState', 'LinkStateMachine', 'MessageVerifier', 'NeighbourTrack', 'NlosGeometry', 'Obstacles', 'PAYLOAD_BYTES', 'PREDICTORS', 'ParamInfo', 'PlanDiagnostics', 'PlanInput', 'PlanOutput', 'PlanStatus', 'Planner', 'PlannerMemory', 'PolygonObstacle', 'PredictedTrajectory', 'RangeBearingMeasurement', 'RangeEstimate', 'RejectionCounts', 'SampledPath', 'SetupInput', 'SignedStateMessage', 'SpatialGrid', 'StateMessage', 'SweepBackend', 'ThreatParams', 'ThreatState', 'TrackEstimate', 'TrackEventCounts', 'TrackManager', 'TrackManagerParams', 'WIRE_BYTES', 'Zone', 'ZoneRadii', 'arc_step', 'arc_step_exact', 'assess_threat', 'bounding_circle', 'ca_Q', 'ca_phi', 'canonical_payload', 'classify_zone', 'closest_approach', 'compute_mac', 'ctra_Q', 'ctra_fx', 'ctrv_Q', 'ctrv_fx', 'derive_swarm_key', 'detection_range_m', 'expected_signal_counts', 'extrapolate_arc', 'extrapolate_constant_acceleration', 'first_contact_time', 'first_obstacle_contact_time', 'make_planner', 'may_overlap', 'measure_range', 'mode_Q', 'mode_fx', 'mode_transition', 'orca_velocity', 'path_is_clear', 'phase_function', 'plan_global_path', 'planner_names', 'predict_along_intent', 'pt_for_detection_range_W', 'range_from_counts', 'range_from_power', 'range_from_power_numeric', 'received_power', 'run_simulation', 'saturate_command', 'seed_form_range', 'sign_message', 'to_sampled_path', 'turn_duration_s', 'validate_sim_config', 'wrap_angle', 'zone_radii_from_channels']
 class DroneState:
     """
     Planar drone state in the inertial frame {E}.
@@ -686,10 +686,46 @@ class LinkStateMachine:
     @property
     def state(self) -> LinkState:
         ...
+class Intent:
+    """
+    Announced motion primitive: speed v, turn rate omega for turn_s from t_s, then straight.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Construct from keyword arguments (unknown keywords raise ValueError).
+        """
+    def validate(self) -> None:
+        ...
+    @property
+    def omega_radps(self) -> float:
+        ...
+    @omega_radps.setter
+    def omega_radps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_s(self) -> float:
+        ...
+    @t_s.setter
+    def t_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_s(self) -> float:
+        ...
+    @turn_s.setter
+    def turn_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_mps(self) -> float:
+        ...
+    @v_mps.setter
+    def v_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class StateMessage:
     """
     Timestamped motion state broadcast over lambda2.
     """
+    has_intent: bool
+    intent: Intent
     def __init__(self, **kwargs) -> None:
         """
         Construct from keyword arguments (unknown keywords raise ValueError).
@@ -699,6 +735,12 @@ class StateMessage:
         ...
     @a_mps2.setter
     def a_mps2(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def heading_rad(self) -> float:
+        ...
+    @heading_rad.setter
+    def heading_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def p_m(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -835,6 +877,12 @@ class TrackManagerParams:
     def validate(self) -> None:
         ...
     @property
+    def ct_q_jerk(self) -> float:
+        ...
+    @ct_q_jerk.setter
+    def ct_q_jerk(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def flag_after_failures(self) -> int:
         ...
     @flag_after_failures.setter
@@ -851,6 +899,12 @@ class TrackManagerParams:
         ...
     @init_acc_sigma_mps2.setter
     def init_acc_sigma_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def init_omega_sigma_radps(self) -> float:
+        ...
+    @init_omega_sigma_radps.setter
+    def init_omega_sigma_radps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def init_vel_sigma_mps(self) -> float:
@@ -877,6 +931,14 @@ class TrackManagerParams:
     def max_msg_age_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def model(self) -> str:
+        """
+        track model: 'ca' (default), 'ct' or 'imm' (CA + CT)
+        """
+    @model.setter
+    def model(self, arg1: str) -> None:
+        ...
+    @property
     def msg_pos_sigma_m(self) -> float:
         ...
     @msg_pos_sigma_m.setter
@@ -893,6 +955,24 @@ class TrackManagerParams:
         ...
     @q_jerk.setter
     def q_jerk(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def q_omega(self) -> float:
+        ...
+    @q_omega.setter
+    def q_omega(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sojourn_ca_s(self) -> float:
+        ...
+    @sojourn_ca_s.setter
+    def sojourn_ca_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sojourn_ct_s(self) -> float:
+        ...
+    @sojourn_ct_s.setter
+    def sojourn_ct_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def timeout_s(self) -> float:
@@ -1049,10 +1129,18 @@ class TrackManager:
         ...
     def ids(self) -> list[int]:
         ...
+    def intent(self, id: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+        """
+        The latest accepted intent of id (dict) or None.
+        """
     def is_flagged(self, id: typing.SupportsInt | typing.SupportsIndex) -> bool:
         ...
     def last_message_s(self, id: typing.SupportsInt | typing.SupportsIndex) -> float:
         ...
+    def mode_probabilities(self, id: typing.SupportsInt | typing.SupportsIndex) -> list[float]:
+        """
+        IMM mode probabilities [CA, CT] of a track ([1.0] for CT, [] for CA).
+        """
     def predict_all(self, t_s: typing.SupportsFloat | typing.SupportsIndex, horizon_s: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> list[PredictedTrajectory]:
         """
         predict_trajectory for every track (in ids() order), without the GIL.
@@ -1303,6 +1391,12 @@ class NeighbourTrack:
     def id(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def msg_age_s(self) -> float:
+        ...
+    @msg_age_s.setter
+    def msg_age_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def p_m(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @p_m.setter
@@ -1325,6 +1419,12 @@ class NeighbourTrack:
         ...
     @v_mps.setter
     def v_mps(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def vel_cov_m2ps2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @vel_cov_m2ps2.setter
+    def vel_cov_m2ps2(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
 class PlanDiagnostics:
     @property
@@ -1537,6 +1637,97 @@ class SpatialGrid:
     @property
     def cell_m(self) -> float:
         ...
+class CtrvUkf:
+    """
+    Polar CTRV UKF, x = [px, py, v, theta, omega].
+    """
+    def Q(self, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+        """
+        Process noise of predict(dt) at the current heading.
+        """
+    def __init__(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], P0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 5]"], q_acc: typing.SupportsFloat | typing.SupportsIndex, q_yaw: typing.SupportsFloat | typing.SupportsIndex, alpha: typing.SupportsFloat | typing.SupportsIndex = 1.0, beta: typing.SupportsFloat | typing.SupportsIndex = 2.0, kappa: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def predict(self, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def run_filter(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], kind: str, dt: typing.SupportsFloat | typing.SupportsIndex, observers: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        predict(dt) + update per row; final x.
+        """
+    def set_state(self, x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 5]"]) -> None:
+        ...
+    def update_position(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> float:
+        ...
+    def update_range_bearing(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], observer_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def update_state(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"]) -> float:
+        ...
+    @property
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+        ...
+    @property
+    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        ...
+class CtraUkf:
+    """
+    Polar CTRA UKF, x = [px, py, v, theta, omega, a].
+    """
+    def Q(self, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        """
+        Process noise of predict(dt) at the current heading.
+        """
+    def __init__(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], P0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"], q_acc: typing.SupportsFloat | typing.SupportsIndex, q_yaw: typing.SupportsFloat | typing.SupportsIndex, alpha: typing.SupportsFloat | typing.SupportsIndex = 1.0, beta: typing.SupportsFloat | typing.SupportsIndex = 2.0, kappa: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def predict(self, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def run_filter(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], kind: str, dt: typing.SupportsFloat | typing.SupportsIndex, observers: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        """
+        predict(dt) + update per row; final x.
+        """
+    def set_state(self, x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 6]"]) -> None:
+        ...
+    def update_position(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> float:
+        ...
+    def update_range_bearing(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], observer_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def update_state(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"]) -> float:
+        ...
+    @property
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+        ...
+    @property
+    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+        ...
+class Imm:
+    """
+    IMM over unscented filters on the common state [px, py, vx, vy, ax, ay, omega]; modes = [(kind 'ca'|'ct', q_jerk, q_omega), ...].
+    """
+    def __init__(self, x0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], P0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 7]"], mu0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], modes: collections.abc.Sequence[tuple[str, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], alpha: typing.SupportsFloat | typing.SupportsIndex = 1.0, beta: typing.SupportsFloat | typing.SupportsIndex = 2.0, kappa: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def mode_P(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
+        ...
+    def mode_x(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+        ...
+    def predict(self, dt: typing.SupportsFloat | typing.SupportsIndex, Pi: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+        """
+        Mixing with transition matrix Pi (M, M), then each mode's UKF predict(dt).
+        """
+    def run_filter(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], kind: str, dt: typing.SupportsFloat | typing.SupportsIndex, Pi: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], observers: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+        ...
+    def update_position(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> float:
+        ...
+    def update_range_bearing(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"], arg2: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def update_state(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"]) -> float:
+        ...
+    @property
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
+        ...
+    @property
+    def mu(self) -> list[float]:
+        ...
+    @property
+    def x(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+        ...
 class SignedStateMessage:
     """
     A state message + seq + HMAC tag.
@@ -1616,6 +1807,18 @@ def compute_mac(key: bytes, msg: StateMessage, seq: typing.SupportsInt | typing.
     """
     HMAC-SHA256(key, canonical payload).
     """
+def ctra_Q(x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], T: typing.SupportsFloat | typing.SupportsIndex, q_acc: typing.SupportsFloat | typing.SupportsIndex, q_yaw: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 6]"]:
+    ...
+def ctra_fx(x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], T: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
+    """
+    Exact arc transition over T.
+    """
+def ctrv_Q(x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], T: typing.SupportsFloat | typing.SupportsIndex, q_acc: typing.SupportsFloat | typing.SupportsIndex, q_yaw: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 5]"]:
+    ...
+def ctrv_fx(x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[5, 1]"], T: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+    """
+    Exact arc transition over T.
+    """
 def derive_swarm_key(seed: typing.SupportsInt | typing.SupportsIndex) -> bytes:
     """
     The simulator's deterministic per-swarm key for a run seed.
@@ -1646,15 +1849,25 @@ def make_planner(name: str) -> Planner:
     """
 def may_overlap(a: BoundingCircle, b: BoundingCircle) -> bool:
     ...
-def orca_velocity(p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], v_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], radius_m: typing.SupportsFloat, v_pref_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], agents_p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], agents_v_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], agents_radius_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], neighbor_dist_m: typing.SupportsFloat = 60.0, max_neighbors: typing.SupportsInt = 10, time_horizon_s: typing.SupportsFloat = 5.0, time_horizon_obst_s: typing.SupportsFloat = 3.0, max_speed_mps: typing.SupportsFloat = 10.0, dt_s: typing.SupportsFloat = 0.1, discs_p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., discs_radius_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+def measure_range(channel: ChannelParams, true_range_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], seed: typing.SupportsInt | typing.SupportsIndex = 0) -> dict:
+    """
+    Noisy ranging (lognormal jitter + Poisson counts) at each true range; returns a dict of arrays range_m, sigma_m (NaN where undetected), counts, detected.
+    """
+def mode_Q(kind: str, T: typing.SupportsFloat | typing.SupportsIndex, q_jerk: typing.SupportsFloat | typing.SupportsIndex, q_omega: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 7]"]:
+    ...
+def mode_fx(kind: str, x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"], T: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[7, 1]"]:
+    """
+    Common-state mode transition over T.
+    """
+def mode_transition(sojourn_s: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Pi(dt) from mean sojourn times.
+    """
+def orca_velocity(p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], v_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], radius_m: typing.SupportsFloat | typing.SupportsIndex, v_pref_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], agents_p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], agents_v_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], agents_radius_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], neighbor_dist_m: typing.SupportsFloat | typing.SupportsIndex = 60.0, max_neighbors: typing.SupportsInt | typing.SupportsIndex = 10, time_horizon_s: typing.SupportsFloat | typing.SupportsIndex = 5.0, time_horizon_obst_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, max_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 10.0, dt_s: typing.SupportsFloat | typing.SupportsIndex = 0.1, discs_p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ..., discs_radius_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     """
     New holonomic ORCA velocity of one agent (van den Berg et al. 2011): agents' half-planes
     (reciprocal, the max_neighbors nearest within neighbor_dist_m), static discs' (full
     responsibility), 2D linear program towards v_pref, 3D fallback when infeasible.
-    """
-def measure_range(channel: ChannelParams, true_range_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], seed: typing.SupportsInt | typing.SupportsIndex = 0) -> dict:
-    """
-    Noisy ranging (lognormal jitter + Poisson counts) at each true range; returns a dict of arrays range_m, sigma_m (NaN where undetected), counts, detected.
     """
 def path_is_clear(path_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], obstacles: Obstacles, clearance_m: typing.SupportsFloat | typing.SupportsIndex, step_m: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> bool:
     ...
@@ -1665,6 +1878,8 @@ def plan_global_path(start_m: typing.Annotated[numpy.typing.ArrayLike, numpy.flo
     Waypoints (n, 2) from start to goal keeping clearance_m; ValueError when start/goal are blocked, no path is found, or an argument is bad.
     """
 def planner_names() -> list[str]:
+    ...
+def predict_along_intent(p_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], heading_rad: typing.SupportsFloat | typing.SupportsIndex, t_msg_s: typing.SupportsFloat | typing.SupportsIndex, intent: Intent, t0_s: typing.SupportsFloat | typing.SupportsIndex, horizon_s: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, q_dev_m2ps3: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> PredictedTrajectory:
     ...
 def pt_for_detection_range_W(channel: ChannelParams, R_m: typing.SupportsFloat | typing.SupportsIndex) -> float:
     ...
@@ -1698,6 +1913,8 @@ def sign_message(key: bytes, msg: StateMessage, seq: typing.SupportsInt | typing
     ...
 def to_sampled_path(traj: PredictedTrajectory) -> SampledPath:
     ...
+def turn_duration_s(direction_rad: typing.SupportsFloat | typing.SupportsIndex, heading_rad: typing.SupportsFloat | typing.SupportsIndex, omega_radps: typing.SupportsFloat | typing.SupportsIndex, max_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    ...
 def validate_sim_config(config: dict) -> None:
     """
     Parses and validates a simulator config dict; raises ValueError naming the bad field.
@@ -1710,65 +1927,6 @@ def zone_radii_from_channels(channels: ChannelSet) -> ...:
     ...
 EVENT_KINDS: list = ['threat', 'replan', 'near_miss', 'collision', 'obstacle_collision', 'arrived']
 PAYLOAD_BYTES: int = 69
+PREDICTORS: list = ['ca', 'ct', 'imm', 'intent']
 WIRE_BYTES: int = 101
 __version__: str = '0.1.0'
-
-
-# --- turn-aware prediction (bindings/bind_predict.cpp; hand-written, see scripts/gen-stubs.sh) ---
-_Arr = typing.Annotated[numpy.typing.NDArray[numpy.float64], "[n, 1]"]
-_ArrLike = numpy.typing.ArrayLike
-PREDICTORS: list[str]
-
-class Intent:
-    """Announced motion primitive: speed v, turn rate omega for turn_s from t_s, then straight."""
-    t_s: float
-    v_mps: float
-    omega_radps: float
-    turn_s: float
-    def __init__(self, **kwargs) -> None: ...
-    def validate(self) -> None: ...
-
-class CtrvUkf:
-    """Polar CTRV UKF, x = [px, py, v, theta, omega]."""
-    def __init__(self, x0: _ArrLike, P0: _ArrLike, q_acc: float, q_yaw: float, alpha: float = 1.0, beta: float = 2.0, kappa: float = 0.0) -> None: ...
-    @property
-    def x(self) -> _Arr: ...
-    @property
-    def P(self) -> _Arr: ...
-    def Q(self, dt: float) -> _Arr: ...
-    def set_state(self, x: _ArrLike, P: _ArrLike) -> None: ...
-    def predict(self, dt: float) -> None: ...
-    def update_position(self, z: _ArrLike, R: _ArrLike) -> float: ...
-    def update_state(self, z: _ArrLike, R: _ArrLike) -> float: ...
-    def update_range_bearing(self, z: _ArrLike, R: _ArrLike, observer_m: _ArrLike) -> float: ...
-    def run_filter(self, z: _ArrLike, R: _ArrLike, kind: str, dt: float, observers: _ArrLike = ...) -> _Arr: ...
-
-class CtraUkf(CtrvUkf):
-    """Polar CTRA UKF, x = [px, py, v, theta, omega, a]."""
-
-class Imm:
-    """IMM over unscented filters on the common state [px, py, vx, vy, ax, ay, omega]."""
-    def __init__(self, x0: _ArrLike, P0: _ArrLike, mu0: list[float], modes: list[tuple[str, float, float]], alpha: float = 1.0, beta: float = 2.0, kappa: float = 0.0) -> None: ...
-    @property
-    def x(self) -> _Arr: ...
-    @property
-    def P(self) -> _Arr: ...
-    @property
-    def mu(self) -> list[float]: ...
-    def mode_x(self, j: int) -> _Arr: ...
-    def mode_P(self, j: int) -> _Arr: ...
-    def predict(self, dt: float, Pi: _ArrLike) -> None: ...
-    def update_position(self, z: _ArrLike, R: _ArrLike) -> float: ...
-    def update_state(self, z: _ArrLike, R: _ArrLike) -> float: ...
-    def update_range_bearing(self, z: _ArrLike, R: _ArrLike, observer_m: _ArrLike) -> float: ...
-    def run_filter(self, z: _ArrLike, R: _ArrLike, kind: str, dt: float, Pi: _ArrLike, observers: _ArrLike = ...) -> _Arr: ...
-
-def ctrv_fx(x: _ArrLike, T: float) -> _Arr: ...
-def ctrv_Q(x: _ArrLike, T: float, q_acc: float, q_yaw: float) -> _Arr: ...
-def ctra_fx(x: _ArrLike, T: float) -> _Arr: ...
-def ctra_Q(x: _ArrLike, T: float, q_acc: float, q_yaw: float) -> _Arr: ...
-def mode_fx(kind: str, x: _ArrLike, T: float) -> _Arr: ...
-def mode_Q(kind: str, T: float, q_jerk: float, q_omega: float) -> _Arr: ...
-def mode_transition(sojourn_s: list[float], dt: float) -> _Arr: ...
-def turn_duration_s(direction_rad: float, heading_rad: float, omega_radps: float, max_s: float) -> float: ...
-def predict_along_intent(p_m: _ArrLike, heading_rad: float, t_msg_s: float, intent: Intent, t0_s: float, horizon_s: float, dt_s: float, pos_sigma_m: float = 0.3, q_dev_m2ps3: float = 0.2) -> PredictedTrajectory: ...

@@ -43,7 +43,8 @@ struct TrackManagerParams {
   double init_acc_sigma_mps2 = 3.0;
   double msg_pos_sigma_m = 0.3;   ///< noise of a broadcast position [m]
   double msg_vel_sigma_mps = 0.1; ///< noise of a broadcast velocity [m/s]
-  double max_msg_age_s = 0.5;     ///< messages older than this (vs. track time) are rejected
+  double max_msg_age_s = 0.5;     ///< messages older than this (vs. track time) are rejected,
+                                  ///< [0, 60] s
   // --- turn-aware models (imm_tracker.hpp, docs/algorithm.md section 4.4) ---
   TrackModel model = TrackModel::CA;  ///< CA (default), CT or IMM (CA + CT)
   double ct_q_jerk = 0.3;             ///< white jerk of the CT mode [m²/s⁵]
@@ -51,8 +52,6 @@ struct TrackManagerParams {
   double init_omega_sigma_radps = 1.0;
   double sojourn_ca_s = 2.0;          ///< IMM mean sojourn time in CA [s]
   double sojourn_ct_s = 2.0;          ///< IMM mean sojourn time in CT [s]
-  double max_msg_age_s = 0.5;     ///< messages older than this (vs. track time) are rejected,
-                                  ///< [0, 60] s
   // --- message integrity and numerics (docs/threat-model.md, docs/algorithm.md section 4b) ---
   /// State messages stamped more than this after the receiver's clock are rejected, [0, 10] s.
   double max_future_s = 0.1;
