@@ -80,8 +80,11 @@ def test_failed_transceiver_no_collision(fault) -> None:
 
 def test_failed_transceiver_changes_what_is_sensed() -> None:
     sc = builtins.get("circle_swap_8")
-    base = run(sc)["counters"]["auth_accepted"]
-    silent = run(with_drone(sc, 0, transceiver_fault="no_broadcast"))["counters"]["auth_accepted"]
+    def accepted_per_step(raw):  # runs of different length: compare rates, not totals
+        return raw["counters"]["auth_accepted"] / max(1, len(raw["t_s"]))
+
+    base = accepted_per_step(run(sc))
+    silent = accepted_per_step(run(with_drone(sc, 0, transceiver_fault="no_broadcast")))
     assert silent < base  # nobody hears drone 0
     raw = run(with_drone(sc, 0, transceiver_fault="unrangeable"))
     pe = raw["pred_err"]

@@ -60,7 +60,7 @@ def _prediction_tasks(scenarios: Sequence[str], planners: Sequence[str], n_seeds
                       pred_seeds: int) -> list[Task]:
     """UAVF (else the first planner) x every predictor x min(n_seeds, pred_seeds) seeds, for
     the horizon-error table."""
-    from .simulate import PREDICTORS
+    from .scenario_io import PREDICTORS
 
     pred_planner = "uavf" if "uavf" in planners else planners[0]
     return [Task(sc, pred_planner, s, keep_result=True,

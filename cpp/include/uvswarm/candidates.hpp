@@ -22,7 +22,7 @@ struct CandidateParams {
   /// [0.1, 1e4]: the turn rate moves from the current omega towards the candidate's at most
   /// this fast, holds it for tau, and returns to 0 as fast (1e4: the step profile of the seed's
   /// constant-omega primitives). docs/algorithm.md §5.3.
-  double omega_accel_max_radps2 = 8.0;
+  double omega_accel_max_radps2 = 1e4;
   void validate() const;
   /// Largest turn-rate change per roll-out step, omega_accel_max·rollout_dt [rad/s].
   double d_omega_step() const { return omega_accel_max_radps2 * rollout_dt_s; }
