@@ -20,13 +20,13 @@ from uvswarm.campaign import Task, campaign, make_tasks, run_tasks
 from uvswarm.campaign_run import CampaignError, run_campaign, task_id
 from uvswarm.campaign_store import RUNS_FILE, RunStore, atomic_write_text, read_finished
 
-PYTHON_DIR = str(Path(__file__).resolve().parents[1] / "python")
 CLI_TASKS = 16  # circle_swap_4 x uavf x 16 seeds: ~0.1-0.4 s each, enough to kill part-way
 
 
 def _cli(out: Path, backend: str = "processes") -> subprocess.Popen:
-    env = {**os.environ, "PYTHONPATH": PYTHON_DIR + os.pathsep + os.environ.get("PYTHONPATH",
-                                                                                "")}
+    # The interpreter running the tests has uvswarm installed (wheel or editable); putting the
+    # source tree on PYTHONPATH would shadow a wheel install with a package lacking _core.
+    env = dict(os.environ)
     cmd = [sys.executable, "-m", "uvswarm", "campaign", "--scenarios", "circle_swap_4",
            "--planners", "uavf", "--seeds", str(CLI_TASKS), "--backend", backend,
            "--workers", "2", "--no-progress", "--out", str(out)]
