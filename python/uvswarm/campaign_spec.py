@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import math
 import re
-import sys
 import zlib
 from dataclasses import dataclass, field
 from importlib import resources
@@ -35,12 +34,7 @@ from typing import Any
 
 from .encounters import FAMILIES, EncounterError, resolve_params
 from .scenario_check import ScenarioError, known_planners
-from .scenario_io import KeyLocator
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - exercised only on Python < 3.11
-    import tomli as tomllib
+from .scenario_io import KeyLocator, parse_toml_text
 
 __all__ = ["BUILTIN_SPECS", "CampaignSpec", "FaultSetting", "SpecError", "load_spec",
            "loads_spec", "safety_tasks"]
@@ -205,14 +199,7 @@ def loads_spec(text: str, source: str = "<spec>") -> CampaignSpec:
     """Parses and validates spec TOML text."""
     if text.startswith("\ufeff"):
         text = text[1:]
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        m = re.search(r"line (\d+)", str(exc))
-        raise SpecError(f"invalid TOML: {exc}", source=source,
-                        line=int(m.group(1)) if m else None) from None
-    except RecursionError:
-        raise SpecError("invalid TOML: nested too deeply", source=source) from None
+    data = parse_toml_text(text, source, SpecError, "nested too deeply")
     return spec_from_dict(data, source=source, text=text)
 
 

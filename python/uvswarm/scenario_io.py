@@ -296,20 +296,28 @@ def validate_scenario(scenario: Scenario, source: str = "<scenario>") -> Scenari
     return scenario
 
 
+def parse_toml_text(text: str, source: str, error: type, nested_msg: str) -> dict:
+    """tomllib.loads with user errors: a decode error as ``error`` carrying its line, too deep
+    nesting (RecursionError) as ``error(f"invalid TOML: {nested_msg}")``. Shared by scenario
+    and campaign-spec files."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        m = re.search(r"line (\d+)", str(exc))
+        raise error(f"invalid TOML: {exc}", source=source,
+                    line=int(m.group(1)) if m else None) from None
+    except RecursionError:
+        raise error(f"invalid TOML: {nested_msg}", source=source) from None
+
+
 def loads_scenario(text: str, source: str = "<string>") -> Scenario:
     """Parses TOML text into a validated :class:`Scenario` (a leading UTF-8 byte-order mark,
     as some editors write, is accepted)."""
     if text.startswith("\ufeff"):
         text = text[1:]
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        m = re.search(r"line (\d+)", str(exc))
-        raise ScenarioError(f"invalid TOML: {exc}", source=source,
-                            line=int(m.group(1)) if m else None) from None
-    except RecursionError:
-        raise ScenarioError("invalid TOML: arrays or inline tables nested too deeply "
-                            "(a scenario needs at most 3 levels)", source=source) from None
+    data = parse_toml_text(text, source, ScenarioError,
+                           "arrays or inline tables nested too deeply (a scenario needs at most "
+                           "3 levels)")
     try:
         return scenario_from_dict(data, source=source, text=text)
     except RecursionError:
