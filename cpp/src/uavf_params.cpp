@@ -1,0 +1,108 @@
+/// @file uavf_params.cpp
+/// @brief UAVF's named parameters (ranges, documentation) and their validation
+/// (docs/algorithm.md section 5).
+#include "uvswarm/check.hpp"
+#include "uvswarm/uavf.hpp"
+
+namespace uvswarm {
+namespace {
+
+using Spec = ParamSpec<UavfParams>;
+
+#define UAVF_PARAM(NAME, FIELD, LO, HI, INT, DOC)                                   \
+  Spec {                                                                            \
+    NAME, LO, HI, INT, DOC, [](const UavfParams& p) { return double(p.FIELD); },    \
+        [](UavfParams& p, double v) { p.FIELD = decltype(p.FIELD)(v); }             \
+  }
+
+const std::vector<Spec>& specs() {
+  static const std::vector<Spec> s = {
+      UAVF_PARAM("n_sectors", hist.n_sectors, 8, 720, true, "polar histogram sectors n"),
+      UAVF_PARAM("C", hist.C, 1e-9, 1e6, false, "certainty constant C in m = C·zeta²"),
+      UAVF_PARAM("a_influence", hist.a_influence, 1, 100, false, "seed's influence constant a"),
+      UAVF_PARAM("rho_n_m", hist.rho_n_m, 1e-3, 1e4, false, "influence threshold rho_n [m]"),
+      UAVF_PARAM("safety_margin_m", hist.safety_margin_m, 0, 100, false, "s in r_{r+s} [m]"),
+      UAVF_PARAM("tau_low", hist.tau_low, 0, 1e6, false, "binary histogram low threshold"),
+      UAVF_PARAM("tau_high", hist.tau_high, 0, 1e6, false, "binary histogram high threshold"),
+      UAVF_PARAM("s_max", hist.s_max, 1, 720, true, "wide-valley width [sectors]"),
+      UAVF_PARAM("n_speeds", cand.n_speeds, 1, 51, true, "speed levels per decision"),
+      UAVF_PARAM("n_turn_rates", cand.n_turn_rates, 1, 101, true, "turn-rate levels"),
+      UAVF_PARAM("horizon_s", cand.horizon_s, 0.01, 30, false, "roll-out horizon [s]"),
+      UAVF_PARAM("rollout_dt_s", cand.rollout_dt_s, 0.01, 1, false, "roll-out spacing [s]"),
+      UAVF_PARAM("direction_time_s", cand.direction_time_s, 0, 10, false,
+                 "tau of a candidate's direction alpha + omega·tau/2 [s]"),
+      UAVF_PARAM("omega_accel_max_radps2", cand.omega_accel_max_radps2, 0.1, 1e4, false,
+                 "turn-acceleration limit of the primitives' turn-rate profiles [rad/s²]"),
+      UAVF_PARAM("mu1", mu.mu1, 0, 1e3, false, "weight of sigma_t (goal), > mu2+mu3+mu4"),
+      UAVF_PARAM("mu2", mu.mu2, 0, 1e3, false, "weight of sigma_v (speed, turn rate)"),
+      UAVF_PARAM("mu3", mu.mu3, 0, 1e3, false, "weight of sigma_h (heading change)"),
+      UAVF_PARAM("mu4", mu.mu4, 0, 1e3, false, "weight of sigma_d (direction change)"),
+      UAVF_PARAM("v_cruise_mps", v_cruise_mps, 0, 100, false, "preferred speed [m/s]"),
+      UAVF_PARAM("goal_tolerance_m", goal_tolerance_m, 1e-3, 100, false, "goal radius [m]"),
+      UAVF_PARAM("sigma_scale", sigma_scale, 0, 10, false, "k in k-sigma inflation"),
+      UAVF_PARAM("emergency_ttc_s", emergency_ttc_s, 0, 30, false,
+                 "EmergencyStop below this time to contact [s]"),
+      UAVF_PARAM("deviation_growth_mps", deviation_growth_mps, 0, 10, false,
+                 "neighbours inflated by this x look-ahead time (prediction error) [m/s]"),
+      UAVF_PARAM("hist_stride", hist_stride, 1, 1000, true, "prediction samples stride"),
+      UAVF_PARAM("sweep_all_neighbours", sweep_all_neighbours, 0, 1, true,
+                 "1: sweep-check reachable Safe neighbours too"),
+      UAVF_PARAM("sweep_backend", sweep_backend, 0, 1, true, "0 analytic, 1 FCL"),
+      UAVF_PARAM("obstacle_sample_m", obstacle_sample_m, 0.05, 100, false,
+                 "polygon boundary sampling [m]"),
+      UAVF_PARAM("braking_check", brake.enabled, 0, 1, true,
+                 "1: candidates must be braking-safe (docs 5.7)"),
+      UAVF_PARAM("coop_msg_age_s", brake.coop_msg_age_s, 0, 10, false,
+                 "cooperative = state message at most this old [s]"),
+      UAVF_PARAM("braking_margin_m", brake.margin_m, 0, 10, false,
+                 "extra contact radius of the braking check [m]"),
+      UAVF_PARAM("noncoop_range_m", brake.noncoop_range_m, 0, 1e4, false,
+                 "UV-only tracks within this range are hard-checked over the horizon [m]"),
+      UAVF_PARAM("w_ttc", live.w_ttc, 0, 1e3, false, "weight of the time-to-contact term"),
+      UAVF_PARAM("w_side", live.w_side, 0, 1e3, false, "weight of passing on the wrong side"),
+      UAVF_PARAM("side_conflict_m", live.side_conflict_m, 0, 100, false,
+                 "closest approach within this of contact = conflict [m]"),
+      UAVF_PARAM("w_prune", live.w_prune, 0, 1e3, false, "weight of a histogram-blocked direction"),
+      UAVF_PARAM("stuck_time_s", live.stuck_time_s, 1e-3, 1e4, false,
+                 "no progress for this long = stuck [s]"),
+      UAVF_PARAM("stuck_progress_m", live.stuck_progress_m, 1e-3, 1e3, false,
+                 "progress that resets the stuck timer [m]"),
+      UAVF_PARAM("recovery_time_s", live.recovery_time_s, 0, 1e3, false, "recovery length [s]"),
+      UAVF_PARAM("recovery_turn_rad", live.recovery_turn_rad, 0, kPi, false,
+                 "goal bearing rotated right during recovery [rad]"),
+  };
+  return s;
+}
+#undef UAVF_PARAM
+
+}  // namespace
+
+void UavfParams::validate() const {
+  hist.validate();
+  cand.validate();
+  mu.validate();
+  check_range("v_cruise_mps", v_cruise_mps, 0.0, 100.0);
+  check_range("goal_tolerance_m", goal_tolerance_m, 0.0, 100.0, true, false);
+  check_range("sigma_scale", sigma_scale, 0.0, 10.0);
+  check_range("emergency_ttc_s", emergency_ttc_s, 0.0, 30.0);
+  check_range("deviation_growth_mps", deviation_growth_mps, 0.0, 10.0);
+  UVSWARM_CHECK(hist_stride >= 1 && hist_stride <= 1000,
+                "hist_stride = " << hist_stride << " (allowed: [1, 1000])");
+  UVSWARM_CHECK(sweep_all_neighbours == 0 || sweep_all_neighbours == 1,
+                "sweep_all_neighbours = " << sweep_all_neighbours << " (allowed: 0 or 1)");
+  UVSWARM_CHECK(sweep_backend == 0 || sweep_backend == 1,
+                "sweep_backend = " << sweep_backend << " (allowed: 0 analytic, 1 FCL)");
+  check_range("obstacle_sample_m", obstacle_sample_m, 0.05, 100.0);
+  brake.validate();
+  live.validate();
+}
+
+UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }
+
+std::vector<ParamInfo> UavfPlanner::params() const { return describe_params(p_, specs()); }
+
+void UavfPlanner::set_param(const std::string& name, double value) {
+  assign_param(p_, specs(), this->name(), name, value);
+}
+
+}  // namespace uvswarm

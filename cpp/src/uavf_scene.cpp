@@ -1,0 +1,273 @@
+/// @file uavf_scene.cpp
+/// @brief UAVF's per-decision scene and contact checks (docs/algorithm.md sections 5.3-5.7).
+#include "uavf_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace uvswarm {
+namespace uavf_detail {
+
+double max_sigma_radius(const Mat2& c) {
+  const double tr2 = 0.5 * (c(0, 0) + c(1, 1));
+  const double det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
+  const double lam = tr2 + std::sqrt(std::max(0.0, tr2 * tr2 - det));
+  return std::sqrt(std::max(0.0, lam));
+}
+
+}  // namespace uavf_detail
+
+using uavf_detail::max_sigma_radius;
+
+void resample_neighbour(const NeighbourTrack& nb, double t_now_s, double dt_s, int K,
+                        double sigma_scale, std::vector<Vec2>& p_out,
+                        std::vector<double>& extra_out) {
+  p_out.resize(std::size_t(K + 1));
+  extra_out.resize(std::size_t(K + 1));
+  const PredictedTrajectory& tr = nb.prediction;
+  const double sigma0 = max_sigma_radius(nb.pos_cov_m2);
+  // Fast path: the prediction is sampled at the roll-out times (same dt, t0 on the grid).
+  long off = -1;
+  if (!tr.mean_m.empty() && std::abs(tr.dt_s - dt_s) < 1e-12) {
+    const double f = (t_now_s - tr.t0_s) / dt_s;
+    const long r = std::lround(f);
+    if (r >= 0 && std::abs(f - double(r)) < 1e-9) off = r;
+  }
+  for (int k = 0; k <= K; ++k) {
+    const double t = t_now_s + dt_s * double(k);
+    if (tr.mean_m.empty()) {
+      const double tau = t - t_now_s;
+      p_out[std::size_t(k)] = nb.p_m + tau * nb.v_mps + 0.5 * tau * tau * nb.a_mps2;
+      extra_out[std::size_t(k)] = sigma_scale * sigma0;
+      continue;
+    }
+    std::size_t idx;
+    const std::size_t n = tr.size();
+    if (off >= 0 && std::size_t(off + k) < n) {
+      idx = std::size_t(off + k);
+      p_out[std::size_t(k)] = tr.mean_m[idx];
+    } else {
+      const double t_end = tr.t0_s + tr.horizon_s();
+      if (t > t_end && n >= 2) {  // linear extrapolation past the prediction's end
+        const Vec2 v_end = (tr.mean_m[n - 1] - tr.mean_m[n - 2]) / tr.dt_s;
+        p_out[std::size_t(k)] = tr.mean_m[n - 1] + (t - t_end) * v_end;
+      } else {
+        p_out[std::size_t(k)] = tr.position_at(t);
+      }
+      idx = std::size_t(std::clamp<long>(std::lround((t - tr.t0_s) / tr.dt_s), 0, long(n) - 1));
+    }
+    extra_out[std::size_t(k)] = sigma_scale * (tr.cov_m2.empty() ? sigma0 : tr.sigma_radius_m(idx));
+  }
+}
+
+namespace uavf_detail {
+namespace {
+
+/// Adds one threatening neighbour's predicted samples to the histogram (max over its samples
+/// per sector, summed over neighbours).
+void add_neighbour(const UavfParams& P, const PlanInput& in, const NeighbourTrack& nb,
+                   const std::vector<Vec2>& pts, std::vector<double>& one, Scene& sc) {
+  const HistogramParams& hp = P.hist;
+  const double r_rs = in.radius_m + nb.radius_m + hp.safety_margin_m;
+  bool any = false;
+  for (std::size_t k = 0; k < pts.size(); k += std::size_t(P.hist_stride)) {
+    const Vec2 rel = pts[k] - in.self.p_m;
+    const double z = influence_zeta(rel.norm(), r_rs, hp.rho_n_m, hp.a_influence);
+    if (z <= 0.0) continue;
+    if (!any) std::fill(one.begin(), one.end(), 0.0);
+    add_disc(one, rel, r_rs, certainty(z, hp.C), true);
+    any = true;
+  }
+  if (any)
+    for (std::size_t s = 0; s < one.size(); ++s) sc.H[s] += one[s];
+  sc.mask_discs.push_back({nb.p_m - in.self.p_m, r_rs});
+}
+
+/// Braking tube of a cooperative neighbour (braking.hpp) when it can reach the own braking
+/// manoeuvre: both stay within v·dt·n_brake of where they are.
+void add_tube(const UavfParams& P, const PlanInput& in, const NeighbourTrack& nb, double v_hi,
+              Scene& sc) {
+  const int n = sc.n_brake;
+  const double dt = in.dt_s;
+  const double reach = (v_hi + std::max(in.limits.v_max_mps, nb.v_mps.norm())) * dt * n;
+  const double r0 = in.radius_m + nb.radius_m + P.brake.margin_m;
+  const double sig = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);
+  if ((nb.p_m - in.self.p_m).norm() > reach + r0 + sig + 5.0) return;
+  std::vector<Vec2> c(static_cast<std::size_t>(n));
+  std::vector<double> e(static_cast<std::size_t>(n));
+  neighbour_braking_tube(nb.p_m, nb.v_mps, in.limits, dt, n, c.data(), e.data());
+  // The tube already holds every manoeuvre: only the estimate's own error enters.
+  const double sig_v = P.sigma_scale * max_sigma_radius(nb.vel_cov_m2ps2);
+  double r_max = 0.0;
+  for (int k = 0; k < n; ++k) {
+    e[std::size_t(k)] += r0 + sig + sig_v * dt * double(k);
+    r_max = std::max(r_max, e[std::size_t(k)]);
+  }
+  SampledPath cp{0.0, dt, c};
+  sc.tube_bound.push_back(bounding_circle(cp, r_max));
+  sc.tube_c.push_back(std::move(c));
+  sc.tube_R.push_back(std::move(e));
+}
+
+/// Analytic first contact of two paths sampled at the same times (the sweep.hpp kernel
+/// first_contact_fraction in our own loop: both paths are valid by construction, so the
+/// per-call validation of first_contact_time is skipped). Returns the time or +inf.
+double analytic_contact(const SampledPath& a, double r0, const SampledPath& b,
+                        const std::vector<double>& extra, double t_limit_s) {
+  // Segments k run while k + 1 < n; a segment starting after t_limit (k·dt > t_limit - t0)
+  // cannot improve an earlier contact already found, so n = floor((t_limit - t0)/dt) + 2.
+  std::size_t n = std::min(a.p_m.size(), b.p_m.size());
+  const double n_lim = std::floor((t_limit_s - a.t0_s) / a.dt_s) + 2.0;
+  if (n_lim < double(n)) n = std::size_t(std::max(n_lim, 1.0));
+  double R_k = r0 + extra[0];
+  if ((a.p_m[0] - b.p_m[0]).squaredNorm() <= R_k * R_k) return a.t0_s;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double R_next = r0 + extra[k + 1];
+    const Vec2 d0 = a.p_m[k] - b.p_m[k];
+    const Vec2 dd = (a.p_m[k + 1] - a.p_m[k]) - (b.p_m[k + 1] - b.p_m[k]);
+    const double tau = first_contact_fraction(d0, dd, R_k, R_next - R_k);
+    if (tau >= 0.0) return a.t0_s + (double(k) + tau) * a.dt_s;
+    R_k = R_next;
+  }
+  return HUGE_VAL;
+}
+
+
+}  // namespace
+
+/// One pass over the neighbours: resample each once, feed the histogram (threatening ones,
+/// fence) and the sweep partners (those that can reach us within the horizon).
+void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerMemory& mem,
+                 Scene& sc) {
+  const HistogramParams& hp = P.hist;
+  sc.H.assign(std::size_t(hp.n_sectors), 0.0);
+  std::vector<double> one(std::size_t(hp.n_sectors), 0.0);
+  std::vector<Vec2> pts;
+  std::vector<double> extra;
+  const int K = P.cand.n_steps();
+  const double dt = P.cand.rollout_dt_s, ra = in.radius_m + hp.safety_margin_m;
+  const std::size_t n_nb = in.neighbours ? in.neighbours->size() : 0;
+  sc.n_brake = std::min(kMaxBrakeSamples,
+                        braking_steps(std::max(v_hi, in.limits.v_max_mps), in.limits, in.dt_s) + 2);
+  for (std::size_t i = 0; i < n_nb; ++i) {
+    const NeighbourTrack& nb = (*in.neighbours)[i];
+    const bool threat = nb.threat != ThreatState::Safe;  // fence: Safe neighbours do not matter
+    const bool coop = P.brake.enabled && nb.msg_age_s <= P.brake.coop_msg_age_s;
+    if (coop) add_tube(P, in, nb, v_hi, sc);
+    if (!threat && !P.sweep_all_neighbours) continue;
+    resample_neighbour(nb, in.t_s, dt, K, P.sigma_scale, pts, extra);
+    // Hard horizon check only for a UV-only track within noncoop_range_m (inside R2 a
+    // cooperative drone broadcasts, so a silent one there is an intruder).
+    const bool hard_nc = !coop && (nb.p_m - in.self.p_m).norm() <= P.brake.noncoop_range_m;
+    const double sp = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);
+    if (coop) {  // a cooperative neighbour's manoeuvres are bounded by its braking tube (hard
+                 // check); its soft look-ahead uses the estimate's error, not process noise
+      const double sv = P.sigma_scale * max_sigma_radius(nb.vel_cov_m2ps2);
+      for (int k = 0; k <= K; ++k) extra[std::size_t(k)] = sp + sv * dt * double(k);
+    } else if (!hard_nc) {  // far UV-only track: soft look-ahead at its current error
+      std::fill(extra.begin(), extra.end(), sp);
+    }
+    for (int k = 0; k <= K; ++k) extra[std::size_t(k)] += P.deviation_growth_mps * dt * double(k);
+    if (threat) add_neighbour(P, in, nb, pts, one, sc);
+    sc.emergency = sc.emergency || nb.threat == ThreatState::Emergency;
+    bool reach = false;  // conservative: our disc stays within v_hi·t of p0
+    for (int k = 0; k <= K && !reach; ++k)
+      reach = (pts[std::size_t(k)] - in.self.p_m).norm() - v_hi * dt * double(k) <=
+              ra + nb.radius_m + extra[std::size_t(k)];
+    if (!reach) continue;
+    sc.nb_paths.push_back(SampledPath{0.0, dt, pts});
+    sc.nb_radius.push_back(nb.radius_m);
+    sc.nb_coop.push_back(hard_nc ? 0 : 1);
+    sc.nb_extra.push_back(extra);
+    sc.nb_bound.push_back(bounding_circle(sc.nb_paths.back(),
+                                          nb.radius_m + *std::max_element(extra.begin(), extra.end())));
+  }
+  if (in.obstacles && !in.obstacles->empty()) {
+    std::vector<WorldDisc> od;
+    obstacle_discs(*in.obstacles, in.self.p_m, in.radius_m, hp.safety_margin_m, hp.rho_n_m,
+                   P.obstacle_sample_m, od);
+    for (const WorldDisc& d : od) {
+      const Vec2 rel = d.c_m - in.self.p_m;
+      const double z = influence_zeta(rel.norm(), d.r_rs_m, hp.rho_n_m + d.body_radius_m,
+                                      hp.a_influence);
+      if (z > 0.0) add_disc(sc.H, rel, d.r_rs_m, certainty(z, hp.C));
+      sc.mask_discs.push_back({rel, d.r_rs_m});
+    }
+  }
+  if (sc.emergency) mem.prev_binary.clear();  // immediate replanning: drop the hysteresis
+  binary_histogram(sc.H, hp.tau_low, hp.tau_high, mem.prev_binary, sc.binary);
+  const double r_turn = std::max(0.0, in.self.v_mps) / in.limits.omega_max_radps;
+  masked_histogram(sc.binary, sc.mask_discs, in.self.heading_rad, r_turn, r_turn, sc.masked);
+}
+
+/// Earliest contact times [s from now] of a horizon roll-out (+inf when free), partners whose
+/// bounding circle cannot overlap the roll-out's skipped: `t_all` over every partner and the
+/// obstacles (safety margin included: the time-to-contact of the soft cost); `t_nc` over the
+/// non-cooperative partners only (they do not brake: their horizon check is hard).
+void horizon_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
+                     const SampledPath& path, double& t_all, double& t_nc) {
+  const double ra = in.radius_m + P.hist.safety_margin_m;
+  const bool fcl = P.sweep_backend == 1;
+  const BoundingCircle bc = bounding_circle(path, ra);
+  t_all = t_nc = HUGE_VAL;
+  const std::size_t n = sc.nb_paths.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!may_overlap(bc, sc.nb_bound[j])) continue;
+    const bool coop = sc.nb_coop[j] != 0;
+    double t = HUGE_VAL;
+    if (fcl) {
+      const auto r = first_contact_time(path, ra, sc.nb_paths[j], sc.nb_radius[j], sc.nb_extra[j],
+                                        SweepBackend::FCL);
+      if (r) t = *r;
+    } else {
+      t = analytic_contact(path, ra + sc.nb_radius[j], sc.nb_paths[j], sc.nb_extra[j],
+                           coop ? t_all : std::max(t_all, t_nc));
+    }
+    t_all = std::min(t_all, t);
+    if (!coop) t_nc = std::min(t_nc, t);
+  }
+  if (in.obstacles && !in.obstacles->empty()) {
+    const auto t = first_obstacle_contact_time(path, ra, *in.obstacles,
+                                               fcl ? SweepBackend::FCL : SweepBackend::Analytic);
+    if (t) t_all = std::min(t_all, *t);
+  }
+}
+
+/// First contact [s from now] of an own braking path (plant period) with the cooperative
+/// neighbours' braking tubes and the static obstacles (braking.hpp); +inf when braking-safe.
+double braking_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
+                       const std::vector<Vec2>& own) {
+  const int n = sc.n_brake;
+  const SampledPath op{0.0, in.dt_s, own};
+  const BoundingCircle bc = bounding_circle(op, 0.0);
+  double t = HUGE_VAL;
+  for (std::size_t j = 0; j < sc.tube_c.size(); ++j) {
+    if (!may_overlap(bc, sc.tube_bound[j])) continue;
+    t = std::min(t, braking_contact_time(own.data(), sc.tube_c[j].data(), sc.tube_R[j].data(), n,
+                                         in.dt_s));
+  }
+  if (in.obstacles && !in.obstacles->empty()) {
+    const auto to = first_obstacle_contact_time(op, in.radius_m + P.brake.margin_m, *in.obstacles);
+    if (to && *to > 0.0) t = std::min(t, *to);  // already within the margin: do not freeze
+  }
+  return t;
+}
+
+/// Passing-side rule (liveness.hpp): 1 when the roll-out passes a conflicting partner (closest
+/// approach within side_conflict_m of contact) with that partner on its right, else 0.
+int wrong_side(const UavfParams& P, const PlanInput& in, const Scene& sc, const SampledPath& path) {
+  if (P.live.w_side <= 0.0) return 0;
+  const double ra = in.radius_m + P.hist.safety_margin_m;
+  BoundingCircle bc = bounding_circle(path, ra + P.live.side_conflict_m);
+  const int n = int(path.p_m.size());
+  for (std::size_t j = 0; j < sc.nb_paths.size(); ++j) {
+    if (!may_overlap(bc, sc.nb_bound[j])) continue;
+    int side = 0;
+    const double d = closest_approach_side(path.p_m.data(), sc.nb_paths[j].p_m.data(),
+                                           std::min(n, int(sc.nb_paths[j].p_m.size())), side);
+    if (d < ra + sc.nb_radius[j] + P.live.side_conflict_m && side < 0) return 1;
+  }
+  return 0;
+}
+}  // namespace uavf_detail
+}  // namespace uvswarm
