@@ -77,8 +77,10 @@ tsan: deps venv
 ctest: install-tests
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error -j $(JOBS)
 
+# pytest-xdist: one worker per core; --dist loadfile keeps a module's tests (and its
+# module-scoped fixtures, e.g. the 60-encounter safety campaign) on one worker.
 pytest: install-tests
-	$(PY) -m pytest -q --durations=15 tests
+	$(PY) -m pytest -q -n $(JOBS) --dist loadfile --durations=15 tests
 
 test: ctest pytest
 
