@@ -95,21 +95,14 @@ PlanOutput OrcaPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   const OrcaParams& P = p_;
   const KinematicLimits& lim = in.limits;
   PlanOutput out;
-  if (!mem.initialised) {
-    mem.initialised = true;
-    mem.prev_direction_rad = in.self.heading_rad;
-    mem.prev_heading_rad = in.self.heading_rad;
-  }
+  init_memory_if_needed(in, mem);
   const Vec2 to_goal = in.goal_m - in.self.p_m;
   const double d_goal = to_goal.norm();
-  double v = 0.0, w = 0.0;
   if (d_goal <= P.goal_tolerance_m) {
-    saturate_command(lim, in.self.v_mps, in.dt_s, v, w);
-    out.v_cmd_mps = v;
-    out.omega_cmd_radps = w;
-    out.status = PlanStatus::GoalReached;
+    stop_command(in, PlanStatus::GoalReached, out);
     return out;
   }
+  double v = 0.0, w = 0.0;
   std::vector<OrcaNeighbour> agents, discs;
   if (in.neighbours) {
     agents.reserve(in.neighbours->size());

@@ -50,6 +50,21 @@ void Planner::setup(const SetupInput& in, PlannerMemory& mem) const {
   mem.next_waypoint = 1;
 }
 
+void init_memory_if_needed(const PlanInput& in, PlannerMemory& mem) {
+  if (mem.initialised) return;
+  mem.initialised = true;
+  mem.prev_direction_rad = in.self.heading_rad;
+  mem.prev_heading_rad = in.self.heading_rad;
+}
+
+void stop_command(const PlanInput& in, PlanStatus status, PlanOutput& out) {
+  double v = 0.0, w = 0.0;
+  saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);
+  out.v_cmd_mps = v;
+  out.omega_cmd_radps = w;
+  out.status = status;
+}
+
 void throw_unknown_param(const std::string& planner, const std::string& name,
                          const std::vector<std::string>& known) {
   std::ostringstream os;

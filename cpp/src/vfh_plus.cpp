@@ -135,11 +135,7 @@ PlanOutput VfhPlusPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   validate_plan_input(in);
   const VfhPlusParams P = vfh_window(p_, in.limits);
   PlanOutput out;
-  if (!mem.initialised) {
-    mem.initialised = true;
-    mem.prev_direction_rad = in.self.heading_rad;
-    mem.prev_heading_rad = in.self.heading_rad;
-  }
+  init_memory_if_needed(in, mem);
   const Vec2 to_goal = in.goal_m - in.self.p_m;
   const double d_goal = to_goal.norm();
   std::vector<WorldDisc> discs;
@@ -152,14 +148,11 @@ PlanOutput VfhPlusPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   masked_histogram(binary, mask, in.self.heading_rad, r_turn, r_turn, masked);
   out.diag.blocked = masked;
   mem.prev_binary = binary;
-  double v = 0.0, w = 0.0;
   if (d_goal <= P.goal_tolerance_m) {
-    saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);
-    out.v_cmd_mps = v;
-    out.omega_cmd_radps = w;
-    out.status = PlanStatus::GoalReached;
+    stop_command(in, PlanStatus::GoalReached, out);
     return out;
   }
+  double v = 0.0, w = 0.0;
   const int n = P.n_sectors;
   const int k_t = sector_of(std::atan2(to_goal.y(), to_goal.x()), n);
   std::vector<Valley> valleys;

@@ -237,11 +237,7 @@ PlanOutput VfhStarPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   E.base = vfh_window(p_.base, in.limits);
   const VfhPlusParams& B = E.base;
   PlanOutput out;
-  if (!mem.initialised) {
-    mem.initialised = true;
-    mem.prev_direction_rad = in.self.heading_rad;
-    mem.prev_heading_rad = in.self.heading_rad;
-  }
+  init_memory_if_needed(in, mem);
   const Vec2 target = current_target(p_.waypoint_radius_m, in, mem);
   const double d_goal = (in.goal_m - in.self.p_m).norm();
   const int n = B.n_sectors;
@@ -261,13 +257,9 @@ PlanOutput VfhStarPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     masked_histogram(root_binary, mask, in.self.heading_rad, r_turn, r_turn, out.diag.blocked);
   }
   mem.prev_binary = root_binary;
-  double v = 0.0, w = 0.0;
   if (d_goal <= B.goal_tolerance_m || cands.empty()) {
-    saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);
-    out.v_cmd_mps = v;
-    out.omega_cmd_radps = w;
-    out.status = d_goal <= B.goal_tolerance_m ? PlanStatus::GoalReached
-                                              : PlanStatus::NoFeasibleCandidate;
+    stop_command(in, d_goal <= B.goal_tolerance_m ? PlanStatus::GoalReached
+                                                  : PlanStatus::NoFeasibleCandidate, out);
     out.diag.chosen_direction_rad = in.self.heading_rad;
     return out;
   }

@@ -133,6 +133,14 @@ class Planner {
 /// finite predictions, obstacles valid (Obstacles::validate).
 void validate_plan_input(const PlanInput& in);
 
+/// Sets `mem` from the current heading when setup() was not called (previous direction and
+/// heading = heading_rad), so plan() works on a fresh PlannerMemory.
+void init_memory_if_needed(const PlanInput& in, PlannerMemory& mem);
+
+/// The stop command (v = 0, omega = 0 saturated by the limits from the current speed) with
+/// `status`, written into `out` (diagnostics already in `out` are kept).
+void stop_command(const PlanInput& in, PlanStatus status, PlanOutput& out);
+
 /// A disc obstacle in the inertial frame: a neighbour, a static circle or a sample of a
 /// polygon boundary (body_radius 0).
 struct WorldDisc {
