@@ -116,6 +116,7 @@ void bind_data(py::module_& m) {
       .def_readonly("candidates_evaluated", &PlanDiagnostics::candidates_evaluated)
       .def_readonly("candidates_feasible", &PlanDiagnostics::candidates_feasible)
       .def_readonly("replanned", &PlanDiagnostics::replanned)
+      .def_readonly("continued", &PlanDiagnostics::continued)
       .def_readonly("lookahead_nodes", &PlanDiagnostics::lookahead_nodes);
 
   py::class_<PlanOutput>(m, "PlanOutput")
@@ -134,6 +135,11 @@ void bind_data(py::module_& m) {
           "global_path_m", [](const PlannerMemory& s) { return uvswarm_py::from_points(s.global_path_m); },
           [](PlannerMemory& s, const DArray& a) { s.global_path_m = uvswarm_py::to_points(a, "global_path_m"); })
       .def_readwrite("next_waypoint", &PlannerMemory::next_waypoint)
+      .def_property_readonly("commit_valid", [](const PlannerMemory& s) { return s.commit.valid; })
+      .def_property_readonly("commit_t_s", [](const PlannerMemory& s) { return s.commit.t_s; })
+      .def_property_readonly("commit_omega_radps",
+                             [](const PlannerMemory& s) { return s.commit.omega_radps; })
+      .def_property_readonly("commit_turn_s", [](const PlannerMemory& s) { return s.commit.turn_s; })
       .def("copy", [](const PlannerMemory& s) { return PlannerMemory(s); });
 }
 

@@ -78,8 +78,9 @@ void turn_rate_profile(double omega0_radps, double omega_target_radps, double d_
 
 void candidate_profile(const Candidate& c, const CandidateParams& p, std::vector<double>& w_out) {
   w_out.resize(std::size_t(p.n_steps()));
-  turn_rate_profile(c.omega0_radps, c.omega_radps, p.d_omega_step(), p.n_steps(),
-                    p.n_turn_steps(), w_out.data());
+  const int nt = c.n_turn_steps < 0 ? p.n_turn_steps() : std::min(c.n_turn_steps, p.n_steps());
+  turn_rate_profile(c.omega0_radps, c.omega_radps, p.d_omega_step(), p.n_steps(), nt,
+                    w_out.data());
 }
 
 void rollout_profile(const DroneState& s, double v_mps, const double* w, double dt_s, int n_steps,

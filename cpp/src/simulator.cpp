@@ -500,9 +500,12 @@ void Simulator::Impl::phase2(std::size_t i) {
   next.v_mps = v;
   next.omega_radps = w;
   if (cfg.drones[i].cooperative) {  // the primitive it now flies, announced from the next step
-    intent_now[i] = Intent{t(), v, w,
-                           turn_duration_s(a.chosen_direction_rad, state[i].heading_rad, w,
-                                           cfg.horizon_s)};
+    const CommittedPrimitive& c = a.memory.commit;  // UAVF (§5.9): since its start time t_s
+    intent_now[i] = c.valid && std::abs(v - c.v_mps) <= 1e-9 * std::max(1.0, v)
+                        ? Intent{c.t_s, v, c.omega_radps, c.turn_s}
+                        : Intent{t(), v, w,
+                                 turn_duration_s(a.chosen_direction_rad, state[i].heading_rad, w,
+                                                 cfg.horizon_s)};
     has_intent[i] = 1;
   }
   accel_mps2[i] = (next.velocity() - vel0) / cfg.dt_s;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "uavf_commit.hpp"
 #include "uavf_scene.hpp"
 #include "uvswarm/check.hpp"
 #include "uvswarm/sweep.hpp"
@@ -23,29 +24,97 @@ struct Scored {
   bool pruned = false;
 };
 
-/// B(c) of every candidate (analytic: no roll-out needed), pruned by the masked histogram; the
-/// goal bearing is rotated by goal_rot_rad (liveness recovery: a detour).
-void score(const UavfParams& P, const PlanInput& in, const Scene& sc, double prev_dir,
-           double goal_rot_rad, const std::vector<Candidate>& cands, std::vector<Scored>& out) {
+/// Goal bearing (rotated by goal_rot_rad: the liveness detour) and preferred speed of a decision.
+struct GoalRef {
+  double beta_t = 0.0;
+  double v_pref = 0.0;
+};
+
+GoalRef goal_ref(const UavfParams& P, const PlanInput& in, double goal_rot_rad) {
   const double d_goal = (in.goal_m - in.self.p_m).norm();
-  const double v_pref = preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits);
-  const double beta_t =
-      std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x()) + goal_rot_rad;
-  out.resize(cands.size());
+  return {std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x()) +
+              goal_rot_rad,
+          preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits)};
+}
+
+/// B(c) of one candidate over its turn-rate profile (§5.4, §5.7) and whether its direction is
+/// blocked in the masked histogram.
+void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double prev_dir,
+               const GoalRef& g, const Candidate& c, std::vector<double>& w, Scored& s) {
   const int K = P.cand.n_steps();
+  s.c = c;
+  candidate_profile(c, P.cand, w);
+  s.terms.sigma_t = sigma_goal_profile(in.self.heading_rad, w.data(), P.cand.rollout_dt_s, K, g.beta_t);
+  s.terms.sigma_v = sigma_speed_profile(c.v_mps, w.data(), K, c.omega0_radps,
+                                        P.cand.d_omega_step(), g.v_pref, in.limits);
+  s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);
+  s.terms.sigma_d = sigma_direction(c.direction_rad, prev_dir);
+  s.cost = s.terms.total(P.mu);
+  s.pruned = sc.masked[std::size_t(sector_of(c.direction_rad, P.hist.n_sectors))] != 0;
+}
+
+/// B(c) of every candidate (analytic: no roll-out needed), pruned by the masked histogram.
+void score(const UavfParams& P, const PlanInput& in, const Scene& sc, double prev_dir,
+           const GoalRef& g, const std::vector<Candidate>& cands, std::vector<Scored>& out) {
+  out.resize(cands.size());
   std::vector<double> w;
+  for (std::size_t i = 0; i < cands.size(); ++i) score_one(P, in, sc, prev_dir, g, cands[i], w, out[i]);
+}
+
+/// Safety checks and selection score of one candidate (§5.7, §5.8): braking-safe, its horizon
+/// roll-out's first contacts (all partners / non-cooperative ones) and J = B + w_prune·[pruned]
+/// + w_ttc·(1 - min(t_all, T)/T) + w_side·[wrong side] (J only when safe).
+struct Evaluation {
+  bool braking_safe = false;
+  double t_all = HUGE_VAL, t_nc = HUGE_VAL;
+  double t_hard = HUGE_VAL;  ///< t_nc; t_all without the braking check (every contact hard)
+  double J = HUGE_VAL;
+  bool safe() const { return braking_safe && std::isinf(t_hard); }
+};
+
+Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, const Scored& s,
+                    double lb, SampledPath& path, std::vector<Vec2>& own) {
+  Evaluation e;
+  const Candidate& c = s.c;
+  if (P.brake.enabled) {
+    own_braking_path(in.self, c.v_mps, c.omega_cmd_radps, 0.0, in.dt_s, in.limits, sc.n_brake,
+                     own.data());
+    if (!std::isinf(braking_contact(P, in, sc, own))) return e;
+  }
+  e.braking_safe = true;
+  rollout_candidate(in.self, c, P.cand, path.p_m.data());
+  horizon_contact(P, in, sc, path, e.t_all, e.t_nc);
+  e.t_hard = P.brake.enabled ? e.t_nc : e.t_all;
+  if (!std::isinf(e.t_hard)) return e;
+  const double T = P.cand.horizon_s;
+  e.J = lb + P.live.w_ttc * (1.0 - std::min(e.t_all, T) / T) +
+        P.live.w_side * wrong_side(P, in, sc, path);
+  return e;
+}
+
+/// The committed primitive's continuation (§5.9) at each speed level of the candidate set (the
+/// turn is committed, the speed is chosen afresh): the one with the lowest J among the safe
+/// ones into best / best_e (best_e.safe() false when none is safe).
+void best_continuation(const UavfParams& P, const PlanInput& in, const Scene& sc,
+                       double prev_dir, const GoalRef& g, const CommittedPrimitive& cm,
+                       const std::vector<Candidate>& cands, SampledPath& path,
+                       std::vector<Vec2>& own, PlanDiagnostics& diag, Scored& best,
+                       Evaluation& best_e) {
+  std::vector<double> w;
+  Scored s;
   for (std::size_t i = 0; i < cands.size(); ++i) {
-    const Candidate& c = cands[i];
-    Scored& s = out[i];
-    s.c = c;
-    candidate_profile(c, P.cand, w);  // costs over the horizon of the turn-rate profile (§5.4)
-    s.terms.sigma_t = sigma_goal_profile(in.self.heading_rad, w.data(), P.cand.rollout_dt_s, K, beta_t);
-    s.terms.sigma_v = sigma_speed_profile(c.v_mps, w.data(), K, c.omega0_radps,
-                                          P.cand.d_omega_step(), v_pref, in.limits);
-    s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);
-    s.terms.sigma_d = sigma_direction(c.direction_rad, prev_dir);
-    s.cost = s.terms.total(P.mu);
-    s.pruned = sc.masked[std::size_t(sector_of(c.direction_rad, P.hist.n_sectors))] != 0;
+    if (i > 0 && cands[i].v_mps == cands[i - 1].v_mps) continue;  // speed-major: one per level
+    Candidate c = continuation_candidate(cm, in, P.cand);
+    c.v_mps = cands[i].v_mps;
+    score_one(P, in, sc, prev_dir, g, c, w, s);
+    const double lb = s.cost + (s.pruned ? P.live.w_prune : 0.0);
+    if (lb >= best_e.J) continue;
+    ++diag.candidates_evaluated;
+    const Evaluation e = evaluate(P, in, sc, s, lb, path, own);
+    if (e.safe() && e.J < best_e.J) {
+      best = s;
+      best_e = e;
+    }
   }
 }
 
@@ -123,49 +192,61 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     out.v_cmd_mps = v;
     out.omega_cmd_radps = w;
     out.status = PlanStatus::GoalReached;
+    mem.commit.valid = false;
     return out;
   }
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
+  const GoalRef g = goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : 0.0);
   std::vector<Scored> sc_c;
-  score(P, in, sc, prev_dir, recovering ? -P.live.recovery_turn_rad : 0.0, cands, sc_c);
+  score(P, in, sc, prev_dir, g, cands, sc_c);
   std::vector<double> lb;
   const std::vector<std::size_t> order = evaluation_order(P, sc_c, lb);
   const int K = P.cand.n_steps();
-  const double T = P.cand.horizon_s;
   SampledPath path{0.0, P.cand.rollout_dt_s, std::vector<Vec2>(std::size_t(K + 1))};
   std::vector<Vec2> own(std::size_t(sc.n_brake));
-  long chosen = -1;
+  // Plan commitment (§5.9): the continuation of the committed primitive, checked exactly like
+  // every candidate, is kept unless a fresh one is better by more than the margin.
+  Scored cont;
+  Evaluation cont_e;
+  if (commitment_holds(P.commit, P.cand, in, mem, recovering))
+    best_continuation(P, in, sc, prev_dir, g, mem.commit, cands, path, own, out.diag, cont,
+                      cont_e);
+  long chosen = -1;  // index into cands; -2 = the continuation
   double best_J = HUGE_VAL, t_evade = -1.0;
-  std::vector<double> evade_t(cands.size(), -1.0);  // braking-safe, t_nc finite
   bool chosen_free = false;
+  if (cont_e.safe()) {  // the margin protects a clear plan only: none when it conflicts or its
+                        // direction is blocked (a plan the scene rejects is not prolonged)
+    chosen = -2;
+    chosen_free = std::isinf(cont_e.t_all);
+    best_J = cont_e.J - (chosen_free && !cont.pruned ? P.commit.margin : 0.0);
+  }
+  std::vector<double> evade_t(cands.size(), -1.0);  // braking-safe, t_nc finite
+  const double sector_w = 2.0 * kPi / double(P.hist.n_sectors);
   for (std::size_t idx : order) {  // J >= lb: stop once no candidate can beat the best
-    if (lb[idx] >= best_J) break;
-    const Candidate& c = cands[idx];
+    // a refinement of the continuation (same direction within one sector: the same plan,
+    // re-timed) competes without the margin
+    const bool refine = chosen == -2 && std::abs(wrap_angle(sc_c[idx].c.direction_rad -
+                                                            cont.c.direction_rad)) <= sector_w;
+    const double bar = refine ? std::max(best_J, cont_e.J) : best_J;
+    if (lb[idx] >= std::max(bar, chosen == -2 ? cont_e.J : best_J)) break;
+    if (lb[idx] >= bar) continue;
     ++out.diag.candidates_evaluated;
-    if (P.brake.enabled) {
-      own_braking_path(in.self, c.v_mps, c.omega_cmd_radps, 0.0, in.dt_s, in.limits, sc.n_brake,
-                       own.data());
-      if (!std::isinf(braking_contact(P, in, sc, own))) continue;
-    }
-    rollout_candidate(in.self, c, P.cand, path.p_m.data());
-    double t_all = HUGE_VAL, t_nc = HUGE_VAL;
-    horizon_contact(P, in, sc, path, t_all, t_nc);
-    if (!std::isinf(P.brake.enabled ? t_nc : t_all)) {  // hard: non-cooperative ones
-      evade_t[idx] = t_nc;  // candidate evasion of a non-cooperative track (may speed up)
-      t_evade = std::max(t_evade, evade_t[idx]);
+    const Evaluation e = evaluate(P, in, sc, sc_c[idx], lb[idx], path, own);
+    if (!e.braking_safe) continue;
+    if (!e.safe()) {  // hard: non-cooperative ones
+      evade_t[idx] = e.t_nc;  // candidate evasion of a non-cooperative track (may speed up)
+      t_evade = std::max(t_evade, e.t_nc);
       continue;
     }
-    const double J = lb[idx] + P.live.w_ttc * (1.0 - std::min(t_all, T) / T) +
-                     P.live.w_side * wrong_side(P, in, sc, path);
-    if (J < best_J) {
-      best_J = J;
+    if (e.J < bar) {
+      best_J = e.J;
       chosen = long(idx);
-      chosen_free = std::isinf(t_all);
+      chosen_free = std::isinf(e.t_all);
     }
   }
-  if (chosen >= 0) {
+  if (chosen != -1) {
     out.diag.candidates_feasible = 1;
     out.status = chosen_free ? PlanStatus::Ok : PlanStatus::NoFeasibleCandidate;
   } else if (t_evade >= 0.0) {  // braking-safe, but a close non-cooperative track conflicts:
@@ -178,7 +259,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     chosen = long(braking_fallback(P, in, sc, cands));
     out.status = PlanStatus::EmergencyStop;
   }
-  const Scored& c = sc_c[std::size_t(chosen)];
+  const Scored& c = chosen == -2 ? cont : sc_c[std::size_t(chosen)];
   double v = c.c.v_mps, w = c.c.omega_cmd_radps;  // the profile's first step
   saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);
   out.v_cmd_mps = v;
@@ -186,6 +267,15 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   out.diag.chosen_direction_rad = c.c.direction_rad;
   out.diag.cost = c.cost;
   out.diag.cost_terms = {c.terms.sigma_t, c.terms.sigma_v, c.terms.sigma_h, c.terms.sigma_d};
+  out.diag.continued = chosen == -2;
+  if (chosen == -2) {
+    ++mem.commit.kept;
+    mem.commit.v_mps = c.c.v_mps;  // the speed is chosen afresh every decision
+  } else if (out.status != PlanStatus::EmergencyStop) {
+    commit_fresh(c.c, P.cand, in, recovering, mem.commit);
+  } else {
+    mem.commit.valid = false;  // a fallback is not a plan to announce
+  }
   mem.prev_direction_rad = c.c.direction_rad;
   mem.prev_heading_rad = in.self.heading_rad;
   return out;

@@ -70,6 +70,10 @@ const std::vector<Spec>& specs() {
       UAVF_PARAM("recovery_time_s", live.recovery_time_s, 0, 1e3, false, "recovery length [s]"),
       UAVF_PARAM("recovery_turn_rad", live.recovery_turn_rad, 0, kPi, false,
                  "goal bearing rotated right during recovery [rad]"),
+      UAVF_PARAM("commit", commit.mode, 0, 2, true,
+                 "plan commitment: 0 off, 1 while a neighbour threatens, 2 always (docs 5.9)"),
+      UAVF_PARAM("commit_margin", commit.margin, 0, 100, false,
+                 "a fresh candidate must beat the continuation's J by more than this"),
   };
   return s;
 }
@@ -95,6 +99,7 @@ void UavfParams::validate() const {
   check_range("obstacle_sample_m", obstacle_sample_m, 0.05, 100.0);
   brake.validate();
   live.validate();
+  commit.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

@@ -1452,6 +1452,9 @@ class PlanDiagnostics:
     def lookahead_nodes(self) -> int:
         ...
     @property
+    def continued(self) -> bool:
+        """UAVF: the committed primitive was kept (docs §5.9)."""
+    @property
     def replanned(self) -> bool:
         ...
 class PlanOutput:
@@ -1482,6 +1485,18 @@ class PlannerMemory:
     @global_path_m.setter
     def global_path_m(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> None:
         ...
+    @property
+    def commit_valid(self) -> bool:
+        """UAVF: a committed primitive is remembered (docs §5.9)."""
+    @property
+    def commit_t_s(self) -> float:
+        """UAVF: start time of the committed primitive [s] (the announced intent's t_s)."""
+    @property
+    def commit_omega_radps(self) -> float:
+        """UAVF: turn rate of the committed primitive's turn [rad/s]."""
+    @property
+    def commit_turn_s(self) -> float:
+        """UAVF: turn duration of the committed primitive from its start [s]."""
     @property
     def next_waypoint(self) -> int:
         ...

@@ -41,6 +41,9 @@ struct Candidate {
   double direction_rad = 0.0; ///< heading at the end of the roll-out, wrapped (-pi, pi]
   double omega0_radps = 0.0;  ///< turn rate the profile starts from (the drone's current one)
   double omega_cmd_radps = 0.0;  ///< the profile's first step: the command for this period
+  /// Turning steps of the profile; -1 = CandidateParams::n_turn_steps() (a fresh primitive).
+  /// A committed primitive's continuation (commitment.hpp) turns for what is left of its turn.
+  int n_turn_steps = -1;
 };
 
 /// Turn-rate profile of a primitive over n_steps roll-out steps (held constant within each):
@@ -49,8 +52,8 @@ struct Candidate {
 void turn_rate_profile(double omega0_radps, double omega_target_radps, double d_omega_radps,
                        int n_steps, int n_turn_steps, double* w_out);
 
-/// The profile of candidate c (omega0 = c.omega0_radps, d_omega = p.d_omega_step()), into w_out
-/// (resized to p.n_steps()).
+/// The profile of candidate c (omega0 = c.omega0_radps, d_omega = p.d_omega_step(), turning
+/// steps c.n_turn_steps or p.n_turn_steps() when -1), into w_out (resized to p.n_steps()).
 void candidate_profile(const Candidate& c, const CandidateParams& p, std::vector<double>& w_out);
 
 /// Rolls a turn-rate profile out with the seed's G_B step by step: p_{k+1} = p_k + v·dt·u_k,

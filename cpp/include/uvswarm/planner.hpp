@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "uvswarm/commitment.hpp"
 #include "uvswarm/fence.hpp"
 #include "uvswarm/kinematics.hpp"
 #include "uvswarm/liveness.hpp"
@@ -66,6 +67,7 @@ struct PlanDiagnostics {
   int candidates_evaluated = 0;
   int candidates_feasible = 0;
   bool replanned = false;               ///< UAVF: an Emergency triggered immediate replanning
+  bool continued = false;               ///< UAVF: the committed primitive was kept (§5.9)
   int lookahead_nodes = 0;              ///< VFH*: A* nodes expanded
 };
 
@@ -85,6 +87,7 @@ struct PlannerMemory {
   std::vector<Vec2> global_path_m;       ///< VFH*: waypoints from the OMPL global path
   std::size_t next_waypoint = 0;
   LivenessMemory live;                   ///< UAVF: progress / stuck detection (liveness.hpp)
+  CommittedPrimitive commit;             ///< UAVF: the primitive flown and announced (commitment.hpp)
 };
 
 /// A named parameter with its documented allowed range (inclusive).

@@ -8,6 +8,7 @@
 /// k-sigma position uncertainty) and the static obstacles.
 #include "uvswarm/braking.hpp"
 #include "uvswarm/candidates.hpp"
+#include "uvswarm/commitment.hpp"
 #include "uvswarm/cost.hpp"
 #include "uvswarm/histogram.hpp"
 #include "uvswarm/liveness.hpp"
@@ -35,6 +36,7 @@ struct UavfParams {
   double obstacle_sample_m = 1.0;  ///< polygon boundary sampling for the histogram [m], [0.05, 100]
   BrakingParams brake;             ///< braking safety (braking.hpp, docs §5.7)
   LivenessParams live;             ///< time-to-contact cost, passing side, stuck recovery (§5.8)
+  CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
   void validate() const;
 };
 
