@@ -119,9 +119,16 @@ def _meta(extra: dict[str, Any]) -> dict[str, Any]:
             "load_1min": os.getloadavg()[0], **extra}
 
 
+def _options(a: argparse.Namespace, planner: str) -> tuple:
+    """--planner-params (a JSON object) for UAVF runs, e.g. '{"commit": 0}'."""
+    pp = json.loads(a.planner_params) if a.planner_params else {}
+    return (("planner_params", pp),) if pp and planner == "uavf" else ()
+
+
 def families(a: argparse.Namespace) -> dict[str, Any]:
     scs = a.scenarios or (*SEED_SCENARIOS, *FAMILIES)
-    tasks = [Task(sc, pl, s) for sc in scs for pl in a.planners for s in range(a.seeds)]
+    tasks = [Task(sc, pl, s, options=_options(a, pl)) for sc in scs for pl in a.planners
+             for s in range(a.seeds)]
     ms = _run(tasks, a.workers)
     rows = summarise(ms)
     print(table(rows))
@@ -204,11 +211,14 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--planners", nargs="+", default=list(PLANNERS))
     ap.add_argument("--scenarios", nargs="+", default=None)
+    ap.add_argument("--planner-params", default="",
+                    help='families: JSON of UAVF parameters, e.g. \'{"commit": 0}\'')
     a = ap.parse_args()
     t0 = time.perf_counter()
     doc = {"families": families, "sensitivity": sensitivity, "campaign": campaign,
            "merge": merge}[a.what](a)
     doc["meta"] = _meta({"what": a.what, "seeds": a.seeds, "runs": a.runs,
+                         "uavf_planner_params": a.planner_params,
                          "wall_s": round(time.perf_counter() - t0, 1)})
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)

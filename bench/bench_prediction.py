@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import platform
 import time
 from pathlib import Path
@@ -69,25 +70,45 @@ def horizon_stats(rows: np.ndarray) -> dict[str, Any]:
     return out
 
 
-def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int) -> list[dict[str, Any]]:
+def near_stats(r, rows: np.ndarray) -> np.ndarray:
+    """Rows whose observer and target were within R2 when the prediction was made: the only
+    pairs that exchange state messages, so the only ones an intent can reach."""
+    if not len(rows):
+        return rows
+    P, T = np.asarray(r.p_m), np.asarray(r.t_s)
+    ix = {d.id: j for j, d in enumerate(r.scenario.drones)}
+    k0 = np.clip(np.rint((rows[:, 0] - rows[:, 3] - T[0]) / DT).astype(int), 0, len(T) - 1)
+    a = np.array([ix[int(o)] for o in rows[:, 1]])
+    b = np.array([ix[int(o)] for o in rows[:, 2]])
+    return rows[np.linalg.norm(P[k0, a] - P[k0, b], axis=1) <= r.scenario.fence.R2_m]
+
+
+def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int,
+              planner_params: dict | None = None) -> list[dict[str, Any]]:
     cells = []
     for name, sc in scs.items():
         for planner in planners:
             for pred in PREDICTORS:
-                rows, outs = [], []
+                rows, near, outs = [], [], []
                 t0 = time.perf_counter()
                 for seed in range(seeds):
+                    kw = {"planner_params": planner_params} if planner_params and \
+                        planner == "uavf" else {}
                     r = simulate(sc, planner=planner, seed=seed, predictor=pred,
-                                 pred_err_horizons_s=list(HORIZONS))
+                                 pred_err_horizons_s=list(HORIZONS), **kw)
                     rows.append(r.pred_err_horizon)
+                    near.append(near_stats(r, r.pred_err_horizon))
                     m = compute_metrics(r)
                     outs.append({"success": bool(m.success), "path_m": m.total_path_length_m,
                                  "makespan_s": m.makespan_s, "min_gap_m": m.min_gap_m,
                                  "collisions": int(m.collisions)})
                 allr = np.concatenate([x for x in rows if len(x)]) if any(len(x) for x in rows) \
                     else np.zeros((0, 5))
+                alln = np.concatenate([x for x in near if len(x)]) if any(len(x) for x in near) \
+                    else np.zeros((0, 5))
                 cell = {"scenario": name, "planner": planner, "predictor": pred, "seeds": seeds,
                         "horizon_error": horizon_stats(allr),
+                        "horizon_error_within_R2": horizon_stats(alln),
                         "success_rate": float(np.mean([o["success"] for o in outs])),
                         "path_m": float(np.mean([o["path_m"] for o in outs])),
                         "makespan_s": float(np.nanmean([o["makespan_s"] for o in outs])),
@@ -95,8 +116,10 @@ def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int) -> list
                         "collisions": int(sum(o["collisions"] for o in outs)),
                         "wall_s": time.perf_counter() - t0}
                 e3 = cell["horizon_error"]["3s"]["mean_m"]
+                n3 = cell["horizon_error_within_R2"]["3s"]["mean_m"]
                 print(f"{name:16s} {planner:9s} {pred:7s} 3s mean "
-                      f"{e3 if e3 is None else round(e3, 2)} m  success {cell['success_rate']:.2f}"
+                      f"{e3 if e3 is None else round(e3, 2)} m (within R2 "
+                      f"{n3 if n3 is None else round(n3, 2)} m)  success {cell['success_rate']:.2f}"
                       f"  gap {cell['min_gap_m']:.2f}  ({cell['wall_s']:.1f} s)", flush=True)
                 cells.append(cell)
     return cells
@@ -195,6 +218,9 @@ def main() -> int:
     ap.add_argument("--seeds", type=int, default=None)
     ap.add_argument("--planners", default="uavf,vfh_plus,vfh_star")
     ap.add_argument("--scenarios", default="")
+    ap.add_argument("--planner-params", default="", help='JSON of UAVF parameters')
+    ap.add_argument("--no-filter-cost", action="store_true", help="skip the filter timing")
+    ap.add_argument("--tag", default="", help="suffix of the JSON file name")
     a = ap.parse_args()
     seeds = a.seeds or (1 if a.quick else 3)
     scs = scenarios()
@@ -202,19 +228,22 @@ def main() -> int:
         scs = {k: v for k, v in scs.items() if k in a.scenarios.split(",")}
     planners = [p for p in a.planners.split(",") if p]
     t0 = time.perf_counter()
-    cells = run_cells(scs, planners, seeds)
-    costs = filter_costs(a.quick)
+    pp = json.loads(a.planner_params) if a.planner_params else None
+    cells = run_cells(scs, planners, seeds, pp)
+    costs = None if a.no_filter_cost else filter_costs(a.quick)
     out = {"bench": "prediction", "version": getattr(uvswarm, "__version__", "dev"),
            "machine": platform.machine(), "python": platform.python_version(),
            "horizons_s": list(HORIZONS), "seeds": seeds, "planners": planners,
            "predictors": list(PREDICTORS), "settings": "default noise (noisy UV ranging, "
            "bearing sigma 0.01 rad), loss 0, latency 0 (the defaults)",
            "targets": {"uavf_3s_mean_tracking_m": 4.0, "uavf_3s_mean_intent_m": 1.0},
+           "uavf_planner_params": pp or {}, "load_1min": os.getloadavg()[0],
            "cells": cells, "filter_cost": costs, "wall_s": time.perf_counter() - t0}
     path = Path(a.out)
     path.mkdir(parents=True, exist_ok=True)
-    (path / "prediction.json").write_text(json.dumps(out, indent=1))
-    print(f"wrote {path / 'prediction.json'}")
+    name = f"prediction{'_' + a.tag if a.tag else ''}.json"
+    (path / name).write_text(json.dumps(out, indent=1))
+    print(f"wrote {path / name}")
     return 0
 
 
