@@ -152,6 +152,7 @@ SimConfig parse_config(const py::dict& d) {
   top.get_vec2("bounds_max_m", c.bounds_max_m);
   top.get("record_prediction_errors", c.record_prediction_errors);
   top.get("pred_err_horizons_s", c.pred_err_horizons_s);
+  top.get("profile_phases", c.profile_phases);
   section(top, "zones", [&](Section& s) {
     s.get("R1_m", c.zones.R1_m);
     s.get("R2_m", c.zones.R2_m);

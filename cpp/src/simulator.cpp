@@ -26,6 +26,7 @@
 #include "uvswarm/track_manager.hpp"
 #include "broadcast.hpp"
 #include "contact_monitor.hpp"
+#include "phase_profile.hpp"
 #include "worker_pool.hpp"
 
 namespace uvswarm {
@@ -92,6 +93,7 @@ struct Agent {
   std::vector<int> neighbours;
   std::vector<NeighbourTrack> tracks_out;
   std::vector<int> seen;
+  detail::PhaseTimes prof;  ///< per-phase time (SimConfig::profile_phases)
 };
 
 /// Distance from point g to the segment [a, b].
@@ -147,6 +149,7 @@ struct Simulator::Impl {
   std::vector<std::uint8_t> has_intent;
   SimResult rec;
   bool finalised = false;  ///< run() has appended the final sample
+  detail::PhaseTimes serial_prof;  ///< the serial parts of the step (profile_phases)
   std::chrono::steady_clock::time_point wall_start;
 
   double t() const { return k * cfg.dt_s; }
@@ -159,6 +162,7 @@ struct Simulator::Impl {
   bool degraded_neighbour(std::size_t i, const Agent& a, int id, std::size_t j,
                           double dist_m) const;
   void add_counters();
+  void add_phase_times();
   void noncooperative_command(std::size_t i, Agent& a);
   void check_horizon_predictions(std::size_t i, Agent& a);
   PredictedTrajectory predict_neighbour(const Agent& a, int id, double t_s) const;
@@ -255,7 +259,10 @@ void Simulator::Impl::sense(std::size_t i, Agent& a, std::mt19937_64& rng) {
     LinkStateMachine& link = a.links[dj.id];
     link.update(zone, t_s, cfg.link);
     a.seen.push_back(dj.id);
-    if (z) a.tracks.update_range_bearing(*z);
+    if (z) {
+      detail::PhaseTimer tt(cfg.profile_phases, a.prof, detail::kTracking);
+      a.tracks.update_range_bearing(*z);
+    }
     // Non-cooperative drones carry a UV beacon (they can be ranged) but never broadcast.
     const auto& out = broadcast.outgoing(static_cast<std::size_t>(j));
     if (!out || !link.can_exchange(zone)) continue;
@@ -330,6 +337,8 @@ PredictedTrajectory Simulator::Impl::predict_neighbour(const Agent& a, int id, d
 void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   const double t_s = t();
   const DroneState& s = state[i];
+  const std::uint64_t nested0 = a.prof.ns[detail::kTracking] + a.prof.ns[detail::kPrediction];
+  detail::PhaseTimer threat_timer(cfg.profile_phases, a.prof, detail::kThreat);
   const PredictedTrajectory self_pred =
       extrapolate_arc(s.p_m, s.heading_rad, s.v_mps, cfg.threat_self_turning ? s.omega_radps : 0.0,
                       t_s, cfg.horizon_s, cfg.dt_s);
@@ -338,7 +347,9 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   bool slow = broadcast.fault(i) == TransceiverFault::NoRanging;
   for (int id : a.tracks.ids()) {
     const std::size_t j = index_of.at(id);
+    detail::PhaseTimer te(cfg.profile_phases, a.prof, detail::kTracking);
     const TrackEstimate est = a.tracks.estimate(id, t_s);
+    te.stop();
     NeighbourTrack nt;
     nt.id = id;
     nt.p_m = est.p_m();
@@ -351,7 +362,10 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     const bool degraded = degraded_neighbour(i, a, id, j, dist_m);
     if (degraded) nt.radius_m += cfg.faults.uv_only_margin_m;  // one source only: wider margin
     if (degraded && dist_m <= cfg.zones.R2_m) slow = true;
-    nt.prediction = predict_neighbour(a, id, t_s);
+    {
+      detail::PhaseTimer tp(cfg.profile_phases, a.prof, detail::kPrediction);
+      nt.prediction = predict_neighbour(a, id, t_s);
+    }
     const ClosestApproach ca = closest_approach(self_pred, nt.prediction, cfg.threat_sigma_scale);
     auto prev = a.threats.find(id);
     const ThreatState before = prev == a.threats.end() ? ThreatState::Safe : prev->second;
@@ -396,6 +410,10 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   in.neighbours = &a.tracks_out;
   in.obstacles = &cfg.obstacles;
   in.limits = cfg.limits;
+  threat_timer.stop();  // minus the estimates and predictions timed inside the loop
+  a.prof.ns[detail::kThreat] -=
+      a.prof.ns[detail::kTracking] + a.prof.ns[detail::kPrediction] - nested0;
+  detail::PhaseTimer plan_timer(cfg.profile_phases, a.prof, detail::kPlanning);
   const double t0_us = thread_cpu_time_us();  // CPU, not wall: preemption is not planning
   const PlanOutput out = planner->plan(in, a.memory);
   a.plan_time_us = thread_cpu_time_us() - t0_us;
@@ -453,6 +471,15 @@ void Simulator::Impl::add_counters() {
   }
 }
 
+/// Per-phase times summed over drones (parallel phases) and the serial parts: "prof_ns_<phase>".
+void Simulator::Impl::add_phase_times() {
+  for (int p = 0; p < detail::kPhaseCount; ++p) {
+    std::uint64_t total = serial_prof.ns[p];
+    for (const Agent& a : agents) total += a.prof.ns[p];
+    rec.counters[std::string("prof_ns_") + detail::phase_name(p)] = total;
+  }
+}
+
 /// A non-cooperative drone turns (at most omega_max) towards its goal and flies at v0.
 void Simulator::Impl::noncooperative_command(std::size_t i, Agent& a) {
   const DroneState& s = state[i];
@@ -479,10 +506,23 @@ void Simulator::Impl::phase1(std::size_t i) {
   std::mt19937_64 rng(stream_seed(cfg.seed, static_cast<std::uint64_t>(cfg.drones[i].id),
                                   static_cast<std::uint64_t>(k)));
   const double t_s = t();
-  deliver(a, t_s);  // messages sent in earlier steps, due now
-  sense(i, a, rng);
-  deliver(a, t_s);  // zero-latency messages sent this step
-  a.tracks.drop_stale(t_s);
+  const bool prof = cfg.profile_phases;
+  {
+    detail::PhaseTimer tt(prof, a.prof, detail::kTracking);
+    deliver(a, t_s);  // messages sent in earlier steps, due now
+  }
+  {
+    const std::uint64_t tracking_before = a.prof.ns[detail::kTracking];
+    detail::PhaseTimer ts(prof, a.prof, detail::kSensing);
+    sense(i, a, rng);
+    ts.stop();  // the range+bearing updates inside sense() count as tracking
+    a.prof.ns[detail::kSensing] -= a.prof.ns[detail::kTracking] - tracking_before;
+  }
+  {
+    detail::PhaseTimer tt(prof, a.prof, detail::kTracking);
+    deliver(a, t_s);  // zero-latency messages sent this step
+    a.tracks.drop_stale(t_s);
+  }
   if (cfg.record_prediction_errors) check_horizon_predictions(i, a);
   assess_and_plan(i, a);
 }
@@ -561,15 +601,29 @@ const std::vector<std::uint8_t>& Simulator::active() const { return impl_->activ
 void Simulator::step() {
   Impl& m = *impl_;
   if (m.finished()) return;
-  for (std::size_t i = 0; i < m.n; ++i) m.positions[i] = m.state[i].p_m;
-  m.grid.build(m.positions, m.active);
-  m.broadcast.build(m.k, m.t(), m.state, m.accel_mps2, m.active, m.intent_now, m.has_intent);
+  const bool prof = m.cfg.profile_phases;
+  detail::PhaseTimes& sp = m.serial_prof;
+  {
+    detail::PhaseTimer tb(prof, sp, detail::kBroadcast);
+    for (std::size_t i = 0; i < m.n; ++i) m.positions[i] = m.state[i].p_m;
+    m.grid.build(m.positions, m.active);
+    m.broadcast.build(m.k, m.t(), m.state, m.accel_mps2, m.active, m.intent_now, m.has_intent);
+  }
   m.pool.parallel_for(m.n, [&](std::size_t i) { m.phase1(i); });
-  m.record_sample(true);
-  m.merge_events();
-  m.pool.parallel_for(m.n, [&](std::size_t i) { m.phase2(i); });
+  {
+    detail::PhaseTimer tr(prof, sp, detail::kRecording);
+    m.record_sample(true);
+    m.merge_events();
+  }
+  {
+    detail::PhaseTimer tm(prof, sp, detail::kMotion);
+    m.pool.parallel_for(m.n, [&](std::size_t i) { m.phase2(i); });
+  }
   ++m.k;
+  detail::PhaseTimer tr(prof, sp, detail::kRecording);
   m.merge_events();  // arrivals of this step
+  tr.stop();
+  detail::PhaseTimer tc(prof, sp, detail::kContacts);
   m.contacts.check(m.t(), m.state, m.active, m.by_id, m.rec.events);
 }
 
@@ -581,6 +635,7 @@ SimResult Simulator::run() {
   m.record_sample(false);
   m.rec.t_end_s = m.t();
   m.add_counters();
+  if (m.cfg.profile_phases) m.add_phase_times();
   m.rec.all_arrived = std::none_of(m.active.begin(), m.active.end(), [](auto f) { return f; });
   std::stable_sort(m.rec.events.begin(), m.rec.events.end(),
                    [](const SimEvent& a, const SimEvent& b) {

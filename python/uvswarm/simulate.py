@@ -35,6 +35,7 @@ _TOP_LEVEL = (
     "threat_self_turning",
     "record_prediction_errors",
     "pred_err_horizons_s",
+    "profile_phases",
 )
 
 #: Sections of the C++ config and their keys (``section__key=value`` overrides).

@@ -102,6 +102,9 @@ struct SimConfig {
   /// Horizons [s] at which prediction errors are recorded (each in (0, horizon_s], a multiple
   /// of dt_s); empty = {horizon_s}.
   std::vector<double> pred_err_horizons_s;
+  /// Time the phases of every step into SimResult::counters "prof_ns_<phase>" (issue 10,
+  /// cpp/src/phase_profile.hpp); off: no clock is read.
+  bool profile_phases = false;
 
   /// Throws std::invalid_argument naming the bad field (e.g. "drones[3].radius_m = -1 ...",
   /// "duplicate drone id 7", "planner = 'foo' (known: uavf, vfh_plus, vfh_star)").
