@@ -17,6 +17,7 @@ void bind_orca(py::module_& m);
 void bind_sim(py::module_& m);
 void bind_predict(py::module_& m);
 void bind_auth(py::module_& m);
+void bind_scale(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "uvswarm C++ core: UV channel and ranging, virtual fence, UKF, planners, simulator";
@@ -44,4 +45,5 @@ PYBIND11_MODULE(_core, m) {
   bind_sim(m);
   bind_predict(m);
   bind_auth(m);
+  bind_scale(m);
 }

@@ -20,6 +20,7 @@
 #include "uvswarm/intent.hpp"
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/predictor.hpp"
+#include "uvswarm/reachability.hpp"
 #include "uvswarm/sensing.hpp"
 #include "uvswarm/spatial_index.hpp"
 #include "uvswarm/thread_clock.hpp"
@@ -92,6 +93,7 @@ struct Agent {
   // Scratch reused between steps (no heap churn in the hot loop).
   std::vector<int> neighbours;
   std::vector<NeighbourTrack> tracks_out;
+  std::vector<PredictedTrajectory> spare_predictions;  ///< last step's buffers, reused
   std::vector<int> seen;
   detail::PhaseTimes prof;  ///< per-phase time (SimConfig::profile_phases)
 };
@@ -165,7 +167,7 @@ struct Simulator::Impl {
   void add_phase_times();
   void noncooperative_command(std::size_t i, Agent& a);
   void check_horizon_predictions(std::size_t i, Agent& a);
-  PredictedTrajectory predict_neighbour(const Agent& a, int id, double t_s) const;
+  void predict_neighbour(const Agent& a, int id, double t_s, PredictedTrajectory& out) const;
   void phase2(std::size_t i);
   void record_sample(bool with_decisions);
   void merge_events();
@@ -322,15 +324,17 @@ void Simulator::Impl::check_horizon_predictions(std::size_t i, Agent& a) {
 
 /// Neighbour id's trajectory over the horizon: along its announced primitive while the intent
 /// is fresh (predictor "intent"), else from its track's model.
-PredictedTrajectory Simulator::Impl::predict_neighbour(const Agent& a, int id, double t_s) const {
+void Simulator::Impl::predict_neighbour(const Agent& a, int id, double t_s,
+                                        PredictedTrajectory& out) const {
   if (predictor == Predictor::Intent) {
     const AnnouncedIntent* ai = a.tracks.intent(id);
     if (ai && t_s - ai->t_msg_s <= cfg.intent.max_age_s + 1e-9 * cfg.dt_s && t_s >= ai->t_msg_s) {
-      return predict_along_intent(ai->p_m, ai->heading_rad, ai->t_msg_s, ai->intent, cfg.intent,
-                                  t_s, cfg.horizon_s, cfg.dt_s);
+      out = predict_along_intent(ai->p_m, ai->heading_rad, ai->t_msg_s, ai->intent, cfg.intent,
+                                 t_s, cfg.horizon_s, cfg.dt_s);
+      return;
     }
   }
-  return a.tracks.predict_trajectory(id, t_s, cfg.horizon_s, cfg.dt_s);
+  a.tracks.predict_trajectory_into(id, t_s, cfg.horizon_s, cfg.dt_s, out);  // reuses out's buffers
 }
 
 /// Tracks -> NeighbourTrack list with predictions and threat states -> one planner decision.
@@ -342,6 +346,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   const PredictedTrajectory self_pred =
       extrapolate_arc(s.p_m, s.heading_rad, s.v_mps, cfg.threat_self_turning ? s.omega_radps : 0.0,
                       t_s, cfg.horizon_s, cfg.dt_s);
+  for (NeighbourTrack& old : a.tracks_out) a.spare_predictions.push_back(std::move(old.prediction));
   a.tracks_out.clear();
   int max_threat = 0;
   bool slow = broadcast.fault(i) == TransceiverFault::NoRanging;
@@ -351,6 +356,10 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     const TrackEstimate est = a.tracks.estimate(id, t_s);
     te.stop();
     NeighbourTrack nt;
+    if (!a.spare_predictions.empty()) {  // last step's buffers: no allocation in the loop
+      nt.prediction = std::move(a.spare_predictions.back());
+      a.spare_predictions.pop_back();
+    }
     nt.id = id;
     nt.p_m = est.p_m();
     nt.v_mps = est.v_mps();
@@ -364,12 +373,21 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     if (degraded && dist_m <= cfg.zones.R2_m) slow = true;
     {
       detail::PhaseTimer tp(cfg.profile_phases, a.prof, detail::kPrediction);
-      nt.prediction = predict_neighbour(a, id, t_s);
+      predict_neighbour(a, id, t_s, nt.prediction);
     }
-    const ClosestApproach ca = closest_approach(self_pred, nt.prediction, cfg.threat_sigma_scale);
     auto prev = a.threats.find(id);
     const ThreatState before = prev == a.threats.end() ? ThreatState::Safe : prev->second;
-    nt.threat = assess_threat(ca, cfg.zones, cfg.threat, before);
+    // Safe and provably staying Safe (closest approach > R2, reachability.hpp): the sweep is
+    // skipped, the state is what assess_threat would return.
+    if (before == ThreatState::Safe &&
+        closest_approach_lower_bound(self_pred, nt.prediction, cfg.threat_sigma_scale) >
+            cfg.zones.R2_m) {
+      nt.threat = ThreatState::Safe;
+    } else {
+      const ClosestApproach ca =
+          closest_approach(self_pred, nt.prediction, cfg.threat_sigma_scale);
+      nt.threat = assess_threat(ca, cfg.zones, cfg.threat, before);
+    }
     const auto lm = a.last_msg_s.find(id);
     if (lm != a.last_msg_s.end()) nt.msg_age_s = std::max(0.0, t_s - lm->second);
     if (nt.threat != before) {

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 
+#include "uvswarm/ca_linear.hpp"
 #include "uvswarm/ca_model.hpp"
 #include "uvswarm/check.hpp"
 #include "uvswarm/imm_tracker.hpp"
@@ -73,19 +74,22 @@ struct TrackManager::Impl {
   static TrackEstimate apply(const TrackEstimate& e, const Buffered& m,
                              const TrackManagerParams& p) {
     if (!e.turn.empty()) return apply_turn(e, m, p);
-    CaUkf2 f(e.x, e.P, p.q_jerk, 0.1);
-    f.predict(std::max(0.0, m.t_s - e.t_s));
+    // The CA prediction and the state message are linear: exact Kalman forms (ca_linear.hpp,
+    // equal to the unscented ones to round-off); range(+bearing) keeps the unscented update.
+    TrackEstimate out = e;
+    out.t_s = m.t_s;
+    ca_predict(out.x, out.P, std::max(0.0, m.t_s - e.t_s), p.q_jerk);
+    if (m.kind == kState) {
+      ca_update_state(out.x, out.P, m.z, m.sigma);
+      return out;
+    }
+    CaUkf2 f(out.x, out.P, p.q_jerk, 0.1);
     if (m.kind == kRangeBearing) {
       const Mat2 R = Vec2(m.sigma(0) * m.sigma(0), m.sigma(1) * m.sigma(1)).asDiagonal();
       f.update_range_bearing(m.z.head<2>(), R, m.observer_p_m);
-    } else if (m.kind == kRange) {
-      f.update_range(m.z(0), m.sigma(0) * m.sigma(0), m.observer_p_m);
     } else {
-      const Eigen::Matrix4d R = m.sigma.cwiseProduct(m.sigma).asDiagonal();
-      f.update_state(m.z, R);
+      f.update_range(m.z(0), m.sigma(0) * m.sigma(0), m.observer_p_m);
     }
-    TrackEstimate out = e;
-    out.t_s = m.t_s;
     out.x = f.x();
     out.P = f.P();
     return out;
@@ -343,7 +347,6 @@ struct TrackManager::Impl {
   /// Exact CA prediction of e to t (the UT is exact for this linear model).
   static TrackEstimate predict(const TrackEstimate& e, double t_s, double q_jerk,
                                const TrackManagerParams& p) {
-    using M = ConstantAccelerationModel<2>;
     const double dt = t_s - e.t_s;
     TrackEstimate out = e;
     if (dt <= 0.0) return out;
@@ -353,10 +356,8 @@ struct TrackManager::Impl {
       sync(out);
       return out;
     }
-    const Mat6 F = M::Phi(dt);
     out.t_s = t_s;
-    out.x = F * e.x;
-    out.P = symmetrised(Mat6(F * e.P * F.transpose() + M::Q(dt, q_jerk)));
+    ca_predict(out.x, out.P, dt, q_jerk);
     return out;
   }
 
@@ -508,14 +509,21 @@ PredictedTrajectory TrackManager::predict_trajectory(int id, double t_s, double 
   PredictedTrajectory tr;
   tr.t0_s = t_s;
   tr.dt_s = dt_s;
-  tr.mean_m.reserve(n);
-  tr.cov_m2.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0) e = Impl::predict(e, t_s + double(k) * dt_s, params_.q_jerk, params_);
-    tr.mean_m.push_back(e.p_m());
-    tr.cov_m2.push_back(e.P.topLeftCorner<2, 2>());
-  }
+  ca_position_horizon(e.x, e.P, params_.q_jerk, dt_s, n, tr.mean_m, tr.cov_m2);
   return tr;
+}
+
+void TrackManager::predict_trajectory_into(int id, double t_s, double horizon_s,
+                                           double dt_s, PredictedTrajectory& out) const {
+  const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // capped: no bad_alloc
+  const TrackEstimate e = estimate(id, t_s);
+  if (!e.turn.empty()) {
+    out = turn_track_trajectory(e.turn, params_, t_s, horizon_s, dt_s);
+    return;
+  }
+  out.t0_s = t_s;
+  out.dt_s = dt_s;
+  ca_position_horizon(e.x, e.P, params_.q_jerk, dt_s, n, out.mean_m, out.cov_m2);
 }
 
 }  // namespace uvswarm

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Atmosphere', 'AuthCounts', 'BoundingCircle', 'CaUkf2D', 'CaUkf3D', 'ChannelModel', 'ChannelParams', 'ChannelSet', 'CircleObstacle', 'ClosestApproach', 'CtraUkf', 'CtrvUkf', 'DroneState', 'EVENT_KINDS', 'GlobalPathParams', 'Imm', 'Intent', 'KinematicLimits', 'LinkParams', 'LinkState', 'LinkStateMachine', 'MessageVerifier', 'NeighbourTrack', 'NlosGeometry', 'Obstacles', 'PAYLOAD_BYTES', 'PREDICTORS', 'ParamInfo', 'PlanDiagnostics', 'PlanInput', 'PlanOutput', 'PlanStatus', 'Planner', 'PlannerMemory', 'PolygonObstacle', 'PredictedTrajectory', 'RangeBearingMeasurement', 'RangeEstimate', 'RejectionCounts', 'SampledPath', 'SetupInput', 'SignedStateMessage', 'SpatialGrid', 'StateMessage', 'SweepBackend', 'ThreatParams', 'ThreatState', 'TrackEstimate', 'TrackEventCounts', 'TrackManager', 'TrackManagerParams', 'WIRE_BYTES', 'Zone', 'ZoneRadii', 'arc_step', 'arc_step_exact', 'assess_threat', 'bounding_circle', 'ca_Q', 'ca_phi', 'canonical_payload', 'classify_zone', 'closest_approach', 'compute_mac', 'ctra_Q', 'ctra_fx', 'ctrv_Q', 'ctrv_fx', 'derive_swarm_key', 'detection_range_m', 'expected_signal_counts', 'extrapolate_arc', 'extrapolate_constant_acceleration', 'first_contact_time', 'first_obstacle_contact_time', 'make_planner', 'may_overlap', 'measure_range', 'mode_Q', 'mode_fx', 'mode_transition', 'orca_velocity', 'path_is_clear', 'phase_function', 'plan_global_path', 'planner_names', 'predict_along_intent', 'pt_for_detection_range_W', 'range_from_counts', 'range_from_power', 'range_from_power_numeric', 'received_power', 'run_simulation', 'saturate_command', 'seed_form_range', 'sign_message', 'to_sampled_path', 'turn_duration_s', 'validate_sim_config', 'wrap_angle', 'zone_radii_from_channels']
+__all__: list[str] = ['Atmosphere', 'AuthCounts', 'BoundingCircle', 'CaUkf2D', 'CaUkf3D', 'ChannelModel', 'ChannelParams', 'ChannelSet', 'CircleObstacle', 'ClosestApproach', 'CtraUkf', 'CtrvUkf', 'DroneState', 'EVENT_KINDS', 'GlobalPathParams', 'Imm', 'Intent', 'KinematicLimits', 'LinkParams', 'LinkState', 'LinkStateMachine', 'MessageVerifier', 'NeighbourTrack', 'NlosGeometry', 'Obstacles', 'PAYLOAD_BYTES', 'PREDICTORS', 'ParamInfo', 'PlanDiagnostics', 'PlanInput', 'PlanOutput', 'PlanStatus', 'Planner', 'PlannerMemory', 'PolygonObstacle', 'PredictedTrajectory', 'RangeBearingMeasurement', 'RangeEstimate', 'RejectionCounts', 'SampledPath', 'SetupInput', 'SignedStateMessage', 'SpatialGrid', 'StateMessage', 'SweepBackend', 'ThreatParams', 'ThreatState', 'TrackEstimate', 'TrackEventCounts', 'TrackManager', 'TrackManagerParams', 'WIRE_BYTES', 'Zone', 'ZoneRadii', 'arc_step', 'arc_step_exact', 'assess_threat', 'bounding_circle', 'ca_Q', 'ca_linear_predict', 'ca_linear_update_state', 'ca_phi', 'ca_position_horizon', 'canonical_payload', 'classify_zone', 'closest_approach', 'closest_approach_lower_bound', 'compute_mac', 'ctra_Q', 'ctra_fx', 'ctrv_Q', 'ctrv_fx', 'derive_swarm_key', 'detection_range_m', 'expected_signal_counts', 'extrapolate_arc', 'extrapolate_constant_acceleration', 'first_contact_time', 'first_obstacle_contact_time', 'make_planner', 'may_overlap', 'measure_range', 'mode_Q', 'mode_fx', 'mode_transition', 'orca_velocity', 'path_is_clear', 'phase_function', 'plan_global_path', 'planner_names', 'predict_along_intent', 'pt_for_detection_range_W', 'range_from_counts', 'range_from_power', 'range_from_power_numeric', 'received_power', 'run_simulation', 'saturate_command', 'seed_form_range', 'sign_message', 'to_sampled_path', 'turn_duration_s', 'validate_sim_config', 'wrap_angle', 'zone_radii_from_channels']
 class DroneState:
     """
     Planar drone state in the inertial frame {E}.
@@ -1791,6 +1791,18 @@ def ca_Q(dt: typing.SupportsFloat | typing.SupportsIndex, q: typing.SupportsFloa
     """
     White-jerk process noise Q(dt; q).
     """
+def ca_linear_predict(x: numpy.typing.ArrayLike, P: numpy.typing.ArrayLike, dt_s: typing.SupportsFloat | typing.SupportsIndex, q_jerk: typing.SupportsFloat | typing.SupportsIndex) -> tuple:
+    """
+    Exact CA prediction (x, P) -> (Phi x, Phi P Phi^T + Q) of the 2D track.
+    """
+def ca_linear_update_state(x: numpy.typing.ArrayLike, P: numpy.typing.ArrayLike, z: numpy.typing.ArrayLike, sigma: numpy.typing.ArrayLike) -> tuple:
+    """
+    Joseph-form Kalman update of the 2D CA track by a state message z = [p, v] with noise sigma; returns (x, P, NIS).
+    """
+def ca_position_horizon(x: numpy.typing.ArrayLike, P: numpy.typing.ArrayLike, q_jerk: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex) -> tuple:
+    """
+    Closed-form position means and covariances of a CA track at k dt, k = 0..n-1.
+    """
 def ca_phi(dt: typing.SupportsFloat | typing.SupportsIndex, dim: typing.SupportsInt | typing.SupportsIndex = 2) -> numpy.typing.NDArray[numpy.float64]:
     """
     Constant-acceleration transition matrix Phi(dt).
@@ -1803,6 +1815,10 @@ def classify_zone(range_m: typing.SupportsFloat | typing.SupportsIndex, radii: Z
     ...
 def closest_approach(self_traj: PredictedTrajectory, other_traj: PredictedTrajectory, sigma_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> ClosestApproach:
     ...
+def closest_approach_lower_bound(self_traj: PredictedTrajectory, other_traj: PredictedTrajectory, sigma_scale: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> float:
+    """
+    Conservative lower bound on closest_approach(...).d_min_m (reachability.hpp).
+    """
 def compute_mac(key: bytes, msg: StateMessage, seq: typing.SupportsInt | typing.SupportsIndex) -> bytes:
     """
     HMAC-SHA256(key, canonical payload).

@@ -113,6 +113,9 @@ class TrackManager {
   TrackEstimate estimate(int id, double t_s) const;
   /// Means and position covariances at t, t+dt, ..., t+horizon.
   PredictedTrajectory predict_trajectory(int id, double t_s, double horizon_s, double dt_s) const;
+  /// Same into `out`, reusing its buffers (no allocation once their capacity suffices; issue 10).
+  void predict_trajectory_into(int id, double t_s, double horizon_s, double dt_s,
+                               PredictedTrajectory& out) const;
 
   // --- added by the ukf work (see docs/algorithm.md section 4, "Out-of-sequence data") ---
   /// Measurements not applied: older than max_msg_age_s behind the track time, older than the

@@ -1,0 +1,50 @@
+// Simulator step profile without Python (issue 10): a random field of N UAVF drones at a given
+// area per drone, stepped for a few steps with the per-phase timers on; prints microseconds
+// per drone-step per phase. A target for perf (the module is stripped, this executable is not):
+//   cmake -DUVSWARM_BUILD_BENCH=ON ... && perf record ./build/.../bench_step 1000 20 400 1
+// Arguments: N steps area_per_drone_m2 threads (defaults 1000 20 400 1).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include "uvswarm/simulator.hpp"
+
+using namespace uvswarm;
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 1000;
+  const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
+  const double area = argc > 3 ? std::atof(argv[3]) : 400.0;
+  const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
+  const double side = std::sqrt(n * area);
+  std::mt19937_64 rng(static_cast<unsigned long>(n));
+  std::uniform_real_distribution<double> u(0.0, side);
+  SimConfig c;
+  c.planner = "uavf";
+  c.t_max_s = steps * c.dt_s;
+  c.threads = threads;
+  c.record_prediction_errors = false;
+  c.profile_phases = true;
+  c.bounds_min_m = Vec2(-50.0, -50.0);
+  c.bounds_max_m = Vec2(side + 50.0, side + 50.0);
+  for (int i = 0; i < n; ++i) {
+    DroneConfig d;
+    d.id = i;
+    d.start_m = Vec2(u(rng), u(rng));
+    d.goal_m = Vec2(u(rng), u(rng));
+    if ((d.goal_m - d.start_m).norm() < 5.0) d.goal_m = d.start_m + Vec2(5.0, 5.0);
+    const Vec2 g = d.goal_m - d.start_m;
+    d.heading0_rad = std::atan2(g.y(), g.x());
+    d.v0_mps = 3.0;
+    c.drones.push_back(d);
+  }
+  const SimResult r = run_simulation(c);
+  const double ds = double(n) * double(steps);
+  std::printf("N=%d steps=%d area=%.0f threads=%d: %.1f us/drone-step wall\n", n, steps, area,
+              threads, 1e6 * r.wall_time_s / ds);
+  for (const auto& kv : r.counters)
+    if (kv.first.rfind("prof_ns_", 0) == 0)
+      std::printf("  %-12s %8.1f us\n", kv.first.c_str() + 8, 1e-3 * double(kv.second) / ds);
+  return 0;
+}

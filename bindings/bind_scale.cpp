@@ -1,0 +1,51 @@
+/// @file bind_scale.cpp
+/// @brief Bindings of the issue-10 kernels: exact linear CA operations (ca_linear.hpp) and the
+/// closest-approach reachability bound (reachability.hpp), for the oracle and property tests.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "uvswarm/ca_linear.hpp"
+#include "uvswarm/check.hpp"
+#include "uvswarm/reachability.hpp"
+
+namespace py = pybind11;
+using namespace uvswarm;
+
+void bind_scale(py::module_& m) {
+  m.def(
+      "ca_linear_predict",
+      [](CaVec6 x, CaMat6 P, double dt_s, double q_jerk) {
+        check_nonnegative("dt_s", dt_s);
+        check_positive("q_jerk", q_jerk);
+        ca_predict(x, P, dt_s, q_jerk);
+        return py::make_tuple(x, P);
+      },
+      py::arg("x"), py::arg("P"), py::arg("dt_s"), py::arg("q_jerk"),
+      "Exact CA prediction (x, P) -> (Phi x, Phi P Phi^T + Q) of the 2D track.");
+  m.def(
+      "ca_linear_update_state",
+      [](CaVec6 x, CaMat6 P, const Eigen::Vector4d& z, const Eigen::Vector4d& sigma) {
+        for (int k = 0; k < 4; ++k) check_positive("sigma", sigma(k));
+        const double nis = ca_update_state(x, P, z, sigma);
+        return py::make_tuple(x, P, nis);
+      },
+      py::arg("x"), py::arg("P"), py::arg("z"), py::arg("sigma"),
+      "Joseph-form Kalman update of the 2D CA track by a state message z = [p, v] with noise "
+      "sigma; returns (x, P, NIS).");
+  m.def(
+      "ca_position_horizon",
+      [](const CaVec6& x, const CaMat6& P, double q_jerk, double dt_s, std::size_t n) {
+        check_positive("q_jerk", q_jerk);
+        check_positive("dt_s", dt_s);
+        UVSWARM_CHECK(n >= 1 && n <= 100000, "n = " << n << " (allowed: [1, 100000])");
+        std::vector<Vec2> mean;
+        std::vector<Mat2> cov;
+        ca_position_horizon(x, P, q_jerk, dt_s, n, mean, cov);
+        return py::make_tuple(mean, cov);
+      },
+      py::arg("x"), py::arg("P"), py::arg("q_jerk"), py::arg("dt_s"), py::arg("n"),
+      "Closed-form position means and covariances of a CA track at k dt, k = 0..n-1.");
+  m.def("closest_approach_lower_bound", &closest_approach_lower_bound, py::arg("self_traj"),
+        py::arg("other_traj"), py::arg("sigma_scale") = 0.0,
+        "Conservative lower bound on closest_approach(...).d_min_m (reachability.hpp).");
+}
