@@ -39,9 +39,10 @@ def key(name: str, planner: str, pred: str) -> str:
     return f"{name}|{planner}|{pred}"
 
 
-def run(name: str, planner: str, pred: str, t_max_s: float) -> Dict[str, np.ndarray]:
+def run(name: str, planner: str, pred: str, t_max_s: float,
+        threads: int = 1) -> Dict[str, np.ndarray]:
     sc = dataclasses.replace(builtins.get(name), t_max_s=t_max_s)
-    res = simulate(sc, planner=planner, seed=3, predictor=pred)
+    res = simulate(sc, planner=planner, seed=3, predictor=pred, threads=threads)
     return {"p_m": res.p_m, "v_mps": res.v_mps, "threat": res.threat, "status": res.status}
 
 
