@@ -84,10 +84,13 @@ ClosestApproach closest_approach(const PredictedTrajectory& self, const Predicte
   ca.d_now_m = std::max(0.0, rel(0).norm() - shrink(0));
   ca.d_min_m = ca.d_now_m;
   ca.t_min_s = self.t0_s;
+  double shrink_k = shrink(0);  // each sample's sigma radius computed once
   for (std::size_t k = 0; k + 1 < n; ++k) {
     double s;
     const double d = segment_min(rel(k), rel(k + 1), s);
-    const double dshrunk = std::max(0.0, d - ((1.0 - s) * shrink(k) + s * shrink(k + 1)));
+    const double shrink_next = shrink(k + 1);
+    const double dshrunk = std::max(0.0, d - ((1.0 - s) * shrink_k + s * shrink_next));
+    shrink_k = shrink_next;
     if (dshrunk < ca.d_min_m) {
       ca.d_min_m = dshrunk;
       ca.t_min_s = self.t0_s + self.dt_s * (double(k) + s);
