@@ -76,8 +76,26 @@ void turn_rate_profile(double omega0_radps, double omega_target_radps, double d_
   }
 }
 
+void heading_law_profile(double omega0_radps, double offset_rad, double gain_ps,
+                         double omega_lim_radps, double d_omega_radps, double dt_s, int n_steps,
+                         double* w_out) {
+  double w = omega0_radps, e = offset_rad;
+  const double lim = std::abs(omega_lim_radps);
+  for (int k = 0; k < n_steps; ++k) {
+    const double want = std::clamp(gain_ps * e, -lim, lim);
+    w += std::clamp(want - w, -d_omega_radps, d_omega_radps);
+    w_out[k] = w;
+    e -= w * dt_s;
+  }
+}
+
 void candidate_profile(const Candidate& c, const CandidateParams& p, std::vector<double>& w_out) {
   w_out.resize(std::size_t(p.n_steps()));
+  if (std::isfinite(c.heading_offset_rad)) {
+    heading_law_profile(c.omega0_radps, c.heading_offset_rad, c.heading_gain_ps, c.omega_radps,
+                        p.d_omega_step(), p.rollout_dt_s, p.n_steps(), w_out.data());
+    return;
+  }
   const int nt = c.n_turn_steps < 0 ? p.n_turn_steps() : std::min(c.n_turn_steps, p.n_steps());
   turn_rate_profile(c.omega0_radps, c.omega_radps, p.d_omega_step(), p.n_steps(), nt,
                     w_out.data());

@@ -28,6 +28,7 @@ struct Scored {
 struct GoalRef {
   double beta_t = 0.0;
   double v_pref = 0.0;
+  SmoothRef smooth;  ///< previous command, for the smoothness cost (§5.10)
 };
 
 GoalRef goal_ref(const UavfParams& P, const PlanInput& in, double goal_rot_rad) {
@@ -49,7 +50,8 @@ void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double
                                         P.cand.d_omega_step(), g.v_pref, in.limits);
   s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);
   s.terms.sigma_d = sigma_direction(c.direction_rad, prev_dir);
-  s.cost = s.terms.total(P.mu);
+  s.cost = s.terms.total(P.mu) +
+           smoothness_cost(P.smooth, in.limits, g.smooth, c.v_mps, c.omega_cmd_radps);
   s.pruned = sc.masked[std::size_t(sector_of(c.direction_rad, P.hist.n_sectors))] != 0;
 }
 
@@ -178,6 +180,11 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   }
   std::vector<Candidate> cands;
   generate_candidates(in.self, in.limits, in.dt_s, P.cand, cands);
+  add_hold_candidates(P.smooth, in.self, in.limits, P.cand, cands);
+  to_heading_law(P.smooth, in.self, in.limits, P.cand,
+                 {std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x()),
+                  mem.prev_direction_rad},
+                 cands);
   const double v_hi = cands.back().v_mps;
   Scene sc;
   build_scene(P, in, v_hi, mem, sc);
@@ -198,7 +205,9 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
-  const GoalRef g = goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : 0.0);
+  GoalRef g = goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : 0.0);
+  g.smooth = smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s);
+  g.smooth.off = sc.emergency;
   std::vector<Scored> sc_c;
   score(P, in, sc, prev_dir, g, cands, sc_c);
   std::vector<double> lb;
@@ -264,6 +273,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);
   out.v_cmd_mps = v;
   out.omega_cmd_radps = w;
+  update_smooth_memory(mem.smooth, in.t_s, in.self.v_mps, v, in.dt_s);
   out.diag.chosen_direction_rad = c.c.direction_rad;
   out.diag.cost = c.cost;
   out.diag.cost_terms = {c.terms.sigma_t, c.terms.sigma_v, c.terms.sigma_h, c.terms.sigma_d};
@@ -271,7 +281,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   if (chosen == -2) {
     ++mem.commit.kept;
     mem.commit.v_mps = c.c.v_mps;  // the speed is chosen afresh every decision
-  } else if (out.status != PlanStatus::EmergencyStop) {
+  } else if (out.status != PlanStatus::EmergencyStop && !(P.smooth.heading_gain_ps > 0.0)) {
     commit_fresh(c.c, P.cand, in, recovering, mem.commit);
   } else {
     mem.commit.valid = false;  // a fallback is not a plan to announce

@@ -74,6 +74,16 @@ const std::vector<Spec>& specs() {
                  "plan commitment: 0 off, 1 while a neighbour threatens, 2 always (docs 5.9)"),
       UAVF_PARAM("commit_margin", commit.margin, 0, 100, false,
                  "a fresh candidate must beat the continuation's J by more than this"),
+      UAVF_PARAM("w_domega", smooth.w_domega, 0, 1e3, false,
+                 "weight of the squared turn-rate change between decisions (docs 5.10)"),
+      UAVF_PARAM("w_daccel", smooth.w_daccel, 0, 1e3, false,
+                 "weight of the squared acceleration change between decisions (docs 5.10)"),
+      UAVF_PARAM("jerk_free_mps3", smooth.jerk_free_mps3, 0, 1e4, false,
+                 "jerk allowance of the acceleration-change cost [m/s³] (docs 5.10)"),
+      UAVF_PARAM("heading_gain_ps", smooth.heading_gain_ps, 0, 100, false,
+                 "k_h of the heading-law candidates [1/s], 0 = turn-then-straight (docs 5.10)"),
+      UAVF_PARAM("hold_turn_rate", smooth.hold_turn_rate, 0, 1, true,
+                 "1: a candidate holding the current turn rate per speed level (docs 5.10)"),
   };
   return s;
 }
@@ -100,6 +110,7 @@ void UavfParams::validate() const {
   brake.validate();
   live.validate();
   commit.validate();
+  smooth.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

@@ -3,6 +3,7 @@
 /// @brief UAVF motion primitives (v, omega): the seed's feasible set v in [v_min, v_max],
 /// dv/dt in [a_min, a_max], |omega| <= omega_max, each rolled out over the horizon with the
 /// seed's arc motion G_B.
+#include <limits>
 #include <vector>
 
 #include "uvswarm/kinematics.hpp"
@@ -44,7 +45,20 @@ struct Candidate {
   /// Turning steps of the profile; -1 = CandidateParams::n_turn_steps() (a fresh primitive).
   /// A committed primitive's continuation (commitment.hpp) turns for what is left of its turn.
   int n_turn_steps = -1;
+  /// Heading-law candidate (smoothing.hpp, §5.10) when finite: the target direction's offset
+  /// from the current heading [rad]; the profile is then heading_law_profile and omega_radps
+  /// is the largest |turn rate| it may use. NaN: the turn-then-straight profile above.
+  double heading_offset_rad = std::numeric_limits<double>::quiet_NaN();
+  double heading_gain_ps = 0.0;  ///< k_h of a heading-law candidate [1/s]
 };
+
+/// Turn-rate profile of the proportional heading law towards a direction e_0 = offset away:
+/// w_k = clamp(k_h·e_k, w_{k-1} ± d_omega, ±omega_lim), e_{k+1} = e_k - w_k·dt, w_{-1} = omega0
+/// (exponential convergence of the heading, as ORCA's steering; within the turn-rate and
+/// turn-acceleration limits). Writes n_steps values to w_out.
+void heading_law_profile(double omega0_radps, double offset_rad, double gain_ps,
+                         double omega_lim_radps, double d_omega_radps, double dt_s, int n_steps,
+                         double* w_out);
 
 /// Turn-rate profile of a primitive over n_steps roll-out steps (held constant within each):
 /// from omega0 towards omega_target by at most d_omega per step while k < n_turn_steps, then

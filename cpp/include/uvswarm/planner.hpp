@@ -18,6 +18,7 @@
 #include "uvswarm/commitment.hpp"
 #include "uvswarm/fence.hpp"
 #include "uvswarm/kinematics.hpp"
+#include "uvswarm/smoothing.hpp"
 #include "uvswarm/liveness.hpp"
 #include "uvswarm/obstacles.hpp"
 #include "uvswarm/prediction.hpp"
@@ -88,6 +89,7 @@ struct PlannerMemory {
   std::size_t next_waypoint = 0;
   LivenessMemory live;                   ///< UAVF: progress / stuck detection (liveness.hpp)
   CommittedPrimitive commit;             ///< UAVF: the primitive flown and announced (commitment.hpp)
+  SmoothMemory smooth;                   ///< UAVF: previous command (smoothing.hpp, §5.10)
 };
 
 /// A named parameter with its documented allowed range (inclusive).

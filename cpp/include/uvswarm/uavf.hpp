@@ -13,6 +13,7 @@
 #include "uvswarm/histogram.hpp"
 #include "uvswarm/liveness.hpp"
 #include "uvswarm/planner.hpp"
+#include "uvswarm/smoothing.hpp"
 
 namespace uvswarm {
 
@@ -37,6 +38,7 @@ struct UavfParams {
   BrakingParams brake;             ///< braking safety (braking.hpp, docs §5.7)
   LivenessParams live;             ///< time-to-contact cost, passing side, stuck recovery (§5.8)
   CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
+  SmoothParams smooth;             ///< command smoothness between decisions (smoothing.hpp, §5.10)
   void validate() const;
 };
 
