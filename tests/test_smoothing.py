@@ -12,7 +12,8 @@ from uvswarm.metrics import compute_metrics
 from uvswarm.simulate import simulate
 
 NEW = {"w_domega": (0.0, 1e3), "w_daccel": (0.0, 1e3), "jerk_free_mps3": (0.0, 1e4),
-       "heading_gain_ps": (0.0, 100.0), "hold_turn_rate": (0.0, 1.0)}
+       "heading_gain_ps": (0.0, 100.0), "hold_turn_rate": (0.0, 1.0),
+       "keep_step_primitives": (0.0, 1.0)}
 
 
 @pytest.mark.parametrize("name", sorted(NEW))
@@ -24,8 +25,9 @@ def test_new_params_ranges_defaults_and_errors(name: str) -> None:
         with pytest.raises(ValueError, match=name):
             pl.set_param(name, bad)
     assert pl.get_param(name) == 0.0  # a rejected value is not committed
-    with pytest.raises(ValueError, match="hold_turn_rate"):
-        pl.set_param("hold_turn_rate", 0.5)
+    for flag in ("hold_turn_rate", "keep_step_primitives"):
+        with pytest.raises(ValueError, match=flag):
+            pl.set_param(flag, 0.5)  # integer parameters
 
 
 def _start_turn(res) -> np.ndarray:
@@ -62,7 +64,10 @@ def test_heading_law_turns_gently_and_stays_safe() -> None:
 @pytest.mark.parametrize("params", [{"w_domega": 40.0, "hold_turn_rate": 1},
                                     {"w_daccel": 5.0, "jerk_free_mps3": 30.0},
                                     {"heading_gain_ps": 1.5, "w_daccel": 5.0,
-                                     "jerk_free_mps3": 30.0}])
+                                     "jerk_free_mps3": 30.0},
+                                    {"heading_gain_ps": 1.0, "keep_step_primitives": 1,
+                                     "w_daccel": 5.0, "jerk_free_mps3": 30.0,
+                                     "w_domega": 10.0}])
 def test_smoothing_options_keep_head_on_safe(params: dict) -> None:
     m = compute_metrics(simulate(builtin("head_on"), planner="uavf", seed=0,
                                  planner_params=params))

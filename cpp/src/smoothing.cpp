@@ -14,6 +14,8 @@ void SmoothParams::validate() const {
   check_range("w_daccel", w_daccel, 0.0, 1e3);
   check_range("jerk_free_mps3", jerk_free_mps3, 0.0, 1e4);
   check_range("heading_gain_ps", heading_gain_ps, 0.0, 100.0);
+  UVSWARM_CHECK(keep_step_primitives == 0 || keep_step_primitives == 1,
+                "keep_step_primitives = " << keep_step_primitives << " (allowed: 0 or 1)");
   UVSWARM_CHECK(hold_turn_rate == 0 || hold_turn_rate == 1,
                 "hold_turn_rate = " << hold_turn_rate << " (allowed: 0 or 1)");
 }
@@ -105,8 +107,10 @@ void to_heading_law(const SmoothParams& p, const DroneState& s, const KinematicL
   out.reserve(cands.size() + extra_dirs_rad.size() * 8);
   for (std::size_t i = 0; i < cands.size();) {
     std::size_t j = i;
-    for (; j < cands.size() && cands[j].v_mps == cands[i].v_mps; ++j)
+    for (; j < cands.size() && cands[j].v_mps == cands[i].v_mps; ++j) {
+      if (p.keep_step_primitives) out.push_back(cands[j]);
       out.push_back(make(cands[j], cands[j].omega_radps * tau));
+    }
     for (double d : extra_dirs_rad) out.push_back(make(cands[i], d - s.heading_rad));
     i = j;
   }

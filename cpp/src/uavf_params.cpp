@@ -82,6 +82,8 @@ const std::vector<Spec>& specs() {
                  "jerk allowance of the acceleration-change cost [m/s³] (docs 5.10)"),
       UAVF_PARAM("heading_gain_ps", smooth.heading_gain_ps, 0, 100, false,
                  "k_h of the heading-law candidates [1/s], 0 = turn-then-straight (docs 5.10)"),
+      UAVF_PARAM("keep_step_primitives", smooth.keep_step_primitives, 0, 1, true,
+                 "1: heading-law candidates beside the turn-then-straight ones (docs 5.10)"),
       UAVF_PARAM("hold_turn_rate", smooth.hold_turn_rate, 0, 1, true,
                  "1: a candidate holding the current turn rate per speed level (docs 5.10)"),
   };

@@ -29,6 +29,9 @@ struct SmoothParams {
   /// primitives. > 0: every candidate turns by the proportional law w = k_h·(theta_c - theta)
   /// towards its direction theta_c (heading_law_profile).
   double heading_gain_ps = 0.0;
+  /// With heading_gain_ps > 0: 1 keeps the turn-then-straight primitives beside the heading-law
+  /// ones (the cost chooses), 0 replaces them, [0, 1].
+  int keep_step_primitives = 0;
   /// Throws std::invalid_argument naming the field and its range.
   void validate() const;
 };
