@@ -92,3 +92,29 @@ def test_regression_head_on_and_random_field_with_obstacles():
     for name in ("head_on", "random_field_13_s1_c3"):
         m = _run(builtins.get(name))
         assert m.collisions == 0 and m.obstacle_collisions == 0 and m.all_arrived, name
+
+
+@pytest.mark.parametrize("name,seed,faults", [
+    ("formations_crossing", 1, {"loss_prob": 0.9}),
+    ("formations_crossing", 1, {"latency_s": 0.2}),
+    ("formations_crossing", 3, {"latency_s": 1.0}),
+])
+def test_regression_stale_links_keep_braking_tubes(name, seed, faults):
+    """Was: one contact each (bench/bench_faults.py): with 90 % loss or 1 s latency the state
+    messages were older than coop_msg_age_s, so both drones of a pair saw each other as
+    non-cooperative, dropped each other's braking tube and evaded by speeding up. A neighbour
+    that ever sent a message keeps its tube (docs §5.10)."""
+    res = simulate(builtins.get(name), "uavf", seed=seed, record_prediction_errors=False,
+                   **faults)
+    m = compute_metrics(res)
+    assert m.collisions == 0
+
+
+def test_regression_intruder_does_not_trap_a_drone_at_rest():
+    """Was: drone 0 of circle_swap_8 (head-on with an intruder at 10 m/s on its line, seed 2)
+    braked to rest in the intruder's path: with a 3 s look-ahead resting looked free while the
+    intruder was more than 30 m away, and once it was closer no escape was left. The hard check
+    of a UV-only track now looks noncoop_horizon_s = 8 s ahead."""
+    sc = generators.circle_swap_intruder(8, 10.0, 0.0)
+    m = _run(sc, seed=2)
+    assert m.collisions == 0

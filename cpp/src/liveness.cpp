@@ -13,6 +13,7 @@ void LivenessParams::validate() const {
   check_range("w_ttc", w_ttc, 0.0, 1e3);
   check_range("w_side", w_side, 0.0, 1e3);
   check_range("side_conflict_m", side_conflict_m, 0.0, 100.0);
+  check_range("side_cos_max", side_cos_max, -1.0, 1.0);
   check_range("w_prune", w_prune, 0.0, 1e3);
   check_range("stuck_time_s", stuck_time_s, 0.0, 1e4, true, false);
   check_range("stuck_progress_m", stuck_progress_m, 0.0, 1e3, true, false);
@@ -39,6 +40,19 @@ bool update_liveness(const LivenessParams& p, double t_s, double d_goal_m, Liven
     return true;
   }
   return false;
+}
+
+int arrival_sample(const Vec2* p, int n_samples, const Vec2& goal_m, double tol_m) {
+  if (n_samples <= 0) return 0;
+  const double tol2 = tol_m * tol_m;
+  if ((p[0] - goal_m).squaredNorm() <= tol2) return 0;
+  for (int k = 1; k < n_samples; ++k) {
+    const Vec2 e = p[k] - p[k - 1];
+    const double q = e.squaredNorm();
+    const double tau = q > 0.0 ? std::clamp((goal_m - p[k - 1]).dot(e) / q, 0.0, 1.0) : 0.0;
+    if ((p[k - 1] + tau * e - goal_m).squaredNorm() <= tol2) return k;
+  }
+  return n_samples;
 }
 
 double closest_approach_side(const Vec2* a, const Vec2* b, int n_samples, int& side) {

@@ -76,18 +76,24 @@ std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Sce
   std::vector<Vec2> own(std::size_t(sc.n_brake));
   SampledPath hp{0.0, dtr, std::vector<Vec2>(std::size_t(K + 1))};
   const double v_lo = cands.front().v_mps;  // speed-major, ascending: the slowest level
+  // At rest there is nothing to brake: every speed level may move away (a later contact by
+  // more than kTtcTie_s; §5.10 — two drones at rest inside each other's tubes froze).
+  const double v_rest = in.limits.v_min_mps + 1e-9;
+  const bool at_rest = v_lo <= v_rest && in.self.v_mps <= v_rest;
   std::size_t best = 0;
   double best_t = -1.0;
-  for (std::size_t i = 0; i < cands.size() && cands[i].v_mps == v_lo; ++i) {
+  for (std::size_t i = 0; i < cands.size() && (at_rest || cands[i].v_mps == v_lo); ++i) {
     const double w = cands[i].omega_cmd_radps;  // the first period's turn rate
-    own_braking_path(in.self, v_lo, w, w, in.dt_s, in.limits, sc.n_brake, own.data());
+    const double v = cands[i].v_mps;
+    own_braking_path(in.self, v, w, w, in.dt_s, in.limits, sc.n_brake, own.data());
     double t = braking_contact(P, in, sc, own);
-    own_braking_path(in.self, v_lo, w, w, dtr, in.limits, K + 1, hp.p_m.data());
+    own_braking_path(in.self, v, w, w, dtr, in.limits, K + 1, hp.p_m.data());
     double t_all = HUGE_VAL, t_nc = HUGE_VAL;
     horizon_contact(P, in, sc, hp, t_all, t_nc);
     t = std::min(t, t_nc);
     const bool better = t > best_t + kTtcTie_s ||
-                        (t >= best_t - kTtcTie_s && std::abs(w) < std::abs(cands[best].omega_cmd_radps));
+                        (t >= best_t - kTtcTie_s && cands[i].v_mps == cands[best].v_mps &&
+                         std::abs(w) < std::abs(cands[best].omega_cmd_radps));
     if (best_t < 0.0 || better) {
       best = i;
       best_t = std::max(best_t, t);
@@ -157,8 +163,11 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
       t_evade = std::max(t_evade, evade_t[idx]);
       continue;
     }
+    // goal-aware look-ahead (liveness.hpp rule 4): nothing after the arrival counts as soft
+    const int k_arr = arrival_sample(path.p_m.data(), K + 1, in.goal_m, P.goal_tolerance_m);
+    if (k_arr <= K && t_all >= double(k_arr) * P.cand.rollout_dt_s) t_all = HUGE_VAL;
     const double J = lb[idx] + P.live.w_ttc * (1.0 - std::min(t_all, T) / T) +
-                     P.live.w_side * wrong_side(P, in, sc, path);
+                     P.live.w_side * wrong_side(P, in, sc, path, k_arr + 1);
     if (J < best_J) {
       best_J = J;
       chosen = long(idx);

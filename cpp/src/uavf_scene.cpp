@@ -98,9 +98,15 @@ void add_tube(const UavfParams& P, const PlanInput& in, const NeighbourTrack& nb
   neighbour_braking_tube(nb.p_m, nb.v_mps, in.limits, dt, n, c.data(), e.data());
   // The tube already holds every manoeuvre: only the estimate's own error enters.
   const double sig_v = P.sigma_scale * max_sigma_radius(nb.vel_cov_m2ps2);
+  // The velocity error moves the neighbour only while it moves: from a true speed of at most
+  // |v| + sig_v it has stopped by t_stop (first period at a_max, then |a_min|), so the error
+  // term stops growing there (§5.10; without the cap two drones at rest 1.4 m apart stayed
+  // inside each other's growing tube and froze).
+  const double t_stop = (nb.v_mps.norm() + sig_v + in.limits.a_max_mps2 * dt) /
+                            std::abs(in.limits.a_min_mps2) + 2.0 * dt;
   double r_max = 0.0;
   for (int k = 0; k < n; ++k) {
-    e[std::size_t(k)] += r0 + sig + sig_v * dt * double(k);
+    e[std::size_t(k)] += r0 + sig + sig_v * std::min(dt * double(k), t_stop);
     r_max = std::max(r_max, e[std::size_t(k)]);
   }
   SampledPath cp{0.0, dt, c};
@@ -133,6 +139,16 @@ double analytic_contact(const SampledPath& a, double r0, const SampledPath& b,
 }
 
 
+/// `path` continued past its end along its last chord (constant velocity) to n samples.
+void extend_straight(const SampledPath& path, std::size_t n, SampledPath& out) {
+  out.t0_s = path.t0_s;
+  out.dt_s = path.dt_s;
+  out.p_m.assign(path.p_m.begin(), path.p_m.end());
+  const std::size_t m = path.p_m.size();
+  const Vec2 step = m >= 2 ? Vec2(path.p_m[m - 1] - path.p_m[m - 2]) : Vec2(0.0, 0.0);
+  while (out.p_m.size() < n) out.p_m.push_back(out.p_m.back() + step);
+}
+
 }  // namespace
 
 /// One pass over the neighbours: resample each once, feed the histogram (threatening ones,
@@ -153,12 +169,19 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
     const NeighbourTrack& nb = (*in.neighbours)[i];
     const bool threat = nb.threat != ThreatState::Safe;  // fence: Safe neighbours do not matter
     const bool coop = P.brake.enabled && nb.msg_age_s <= P.brake.coop_msg_age_s;
-    if (coop) add_tube(P, in, nb, v_hi, sc);
+    // Every neighbour that ever sent an accepted state message gets a braking tube, fresh
+    // messages or not (§5.10): a UAVF drone whose messages are late or lost still obeys the
+    // braking rule, and its tube is built from the track (UV ranging keeps it current; the
+    // covariance inflates the tube). A track that never sent one (an intruder) has no tube: it
+    // does not brake, so its tube would only force braking where evading is right.
+    if (P.brake.enabled && std::isfinite(nb.msg_age_s)) add_tube(P, in, nb, v_hi, sc);
     if (!threat && !P.sweep_all_neighbours) continue;
-    resample_neighbour(nb, in.t_s, dt, K, P.sigma_scale, pts, extra);
     // Hard horizon check only for a UV-only track within noncoop_range_m (inside R2 a
-    // cooperative drone broadcasts, so a silent one there is an intruder).
+    // cooperative drone broadcasts, so a silent one there is an intruder); its look-ahead is
+    // noncoop_horizon_s (>= the horizon), §5.10.
     const bool hard_nc = !coop && (nb.p_m - in.self.p_m).norm() <= P.brake.noncoop_range_m;
+    const int K_nb = hard_nc ? std::max(K, int(std::lround(P.brake.noncoop_horizon_s / dt))) : K;
+    resample_neighbour(nb, in.t_s, dt, K_nb, P.sigma_scale, pts, extra);
     const double sp = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);
     if (coop) {  // a cooperative neighbour's manoeuvres are bounded by its braking tube (hard
                  // check); its soft look-ahead uses the estimate's error, not process noise
@@ -167,11 +190,12 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
     } else if (!hard_nc) {  // far UV-only track: soft look-ahead at its current error
       std::fill(extra.begin(), extra.end(), sp);
     }
-    for (int k = 0; k <= K; ++k) extra[std::size_t(k)] += P.deviation_growth_mps * dt * double(k);
+    for (int k = 0; k <= K_nb; ++k)
+      extra[std::size_t(k)] += P.deviation_growth_mps * dt * double(std::min(k, K));
     if (threat) add_neighbour(P, in, nb, pts, one, sc);
     sc.emergency = sc.emergency || nb.threat == ThreatState::Emergency;
     bool reach = false;  // conservative: our disc stays within v_hi·t of p0
-    for (int k = 0; k <= K && !reach; ++k)
+    for (int k = 0; k <= K_nb && !reach; ++k)
       reach = (pts[std::size_t(k)] - in.self.p_m).norm() - v_hi * dt * double(k) <=
               ra + nb.radius_m + extra[std::size_t(k)];
     if (!reach) continue;
@@ -211,9 +235,18 @@ void horizon_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
   const BoundingCircle bc = bounding_circle(path, ra);
   t_all = t_nc = HUGE_VAL;
   const std::size_t n = sc.nb_paths.size();
+  SampledPath ext;  // the roll-out continued straight at its last chord (non-cooperative check)
   for (std::size_t j = 0; j < n; ++j) {
-    if (!may_overlap(bc, sc.nb_bound[j])) continue;
     const bool coop = sc.nb_coop[j] != 0;
+    if (!coop && sc.nb_paths[j].p_m.size() > path.p_m.size()) {
+      extend_straight(path, sc.nb_paths[j].p_m.size(), ext);
+      const double t = analytic_contact(ext, ra + sc.nb_radius[j], sc.nb_paths[j], sc.nb_extra[j],
+                                        HUGE_VAL);
+      t_nc = std::min(t_nc, t);
+      t_all = std::min(t_all, t);
+      continue;
+    }
+    if (!may_overlap(bc, sc.nb_bound[j])) continue;
     double t = HUGE_VAL;
     if (fcl) {
       const auto r = first_contact_time(path, ra, sc.nb_paths[j], sc.nb_radius[j], sc.nb_extra[j],
@@ -253,19 +286,33 @@ double braking_contact(const UavfParams& P, const PlanInput& in, const Scene& sc
   return t;
 }
 
+/// True when the mean directions of the first n samples of a and b make an angle whose cosine
+/// is at most cos_max (b nearly at rest counts as opposing: the rule applies).
+static bool opposing(const std::vector<Vec2>& a, const std::vector<Vec2>& b, int n, double cos_max) {
+  if (cos_max >= 1.0) return true;
+  const int m = std::min(n, int(b.size())) - 1;
+  const Vec2 da = a[std::size_t(m)] - a[0], db = b[std::size_t(m)] - b[0];
+  const double na = da.norm(), nb = db.norm();
+  if (na < 1e-6 || nb < 1e-6) return true;
+  return da.dot(db) <= cos_max * na * nb;
+}
+
 /// Passing-side rule (liveness.hpp): 1 when the roll-out passes a conflicting partner (closest
 /// approach within side_conflict_m of contact) with that partner on its right, else 0.
-int wrong_side(const UavfParams& P, const PlanInput& in, const Scene& sc, const SampledPath& path) {
+int wrong_side(const UavfParams& P, const PlanInput& in, const Scene& sc, const SampledPath& path,
+               int n_samples) {
   if (P.live.w_side <= 0.0) return 0;
   const double ra = in.radius_m + P.hist.safety_margin_m;
   BoundingCircle bc = bounding_circle(path, ra + P.live.side_conflict_m);
-  const int n = int(path.p_m.size());
+  const int n = n_samples < 0 ? int(path.p_m.size()) : std::min(n_samples, int(path.p_m.size()));
+  if (n < 2) return 0;
   for (std::size_t j = 0; j < sc.nb_paths.size(); ++j) {
     if (!may_overlap(bc, sc.nb_bound[j])) continue;
     int side = 0;
     const double d = closest_approach_side(path.p_m.data(), sc.nb_paths[j].p_m.data(),
                                            std::min(n, int(sc.nb_paths[j].p_m.size())), side);
-    if (d < ra + sc.nb_radius[j] + P.live.side_conflict_m && side < 0) return 1;
+    if (d >= ra + sc.nb_radius[j] + P.live.side_conflict_m || side >= 0) continue;
+    if (opposing(path.p_m, sc.nb_paths[j].p_m, n, P.live.side_cos_max)) return 1;
   }
   return 0;
 }

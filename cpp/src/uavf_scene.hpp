@@ -56,7 +56,8 @@ double braking_contact(const UavfParams& P, const PlanInput& in, const Scene& sc
                        const std::vector<Vec2>& own);
 
 /// Passing-side rule (liveness.hpp): 1 when the roll-out passes a conflicting partner with
-/// that partner on its right, else 0.
-int wrong_side(const UavfParams& P, const PlanInput& in, const Scene& sc, const SampledPath& path);
+/// that partner on its right, else 0; only the first n_samples samples count (-1: all).
+int wrong_side(const UavfParams& P, const PlanInput& in, const Scene& sc, const SampledPath& path,
+               int n_samples = -1);
 
 }  // namespace uvswarm::uavf_detail

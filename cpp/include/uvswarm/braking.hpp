@@ -24,7 +24,7 @@ namespace uvswarm {
 
 struct BrakingParams {
   int enabled = 1;               ///< 1: candidates must be braking-safe (hard), [0, 1]
-  double coop_msg_age_s = 1.0;   ///< a neighbour whose last state message is at most this old is
+  double coop_msg_age_s = 1.5;   ///< a neighbour whose last state message is at most this old is
                                  ///< cooperative (braking tube); older/never: non-cooperative,
                                  ///< checked on its predicted path over the horizon [s], [0, 10]
   double margin_m = 0.1;         ///< extra contact radius of the braking check [m], [0, 10]
@@ -32,6 +32,10 @@ struct BrakingParams {
                                  ///< inside it cooperative drones broadcast) must be avoided
                                  ///< over the whole horizon (hard); farther ones only enter the
                                  ///< time-to-contact cost [m], [0, 1e4]
+  double noncoop_horizon_s = 8.0; ///< the hard check of such a track looks this far ahead, the
+                                 ///< own roll-out continued straight past the horizon: resting
+                                 ///< in an intruder's path is not "free" because contact comes
+                                 ///< after horizon_s (docs §5.10) [s], [0, 60]
   void validate() const;
 };
 

@@ -15,6 +15,12 @@
 ///     less than stuck_progress_m) for stuck_time_s starts a recovery of recovery_time_s in which
 ///     the goal bearing used by sigma_t is rotated by −recovery_turn_rad (a detour to the right,
 ///     the same side for everyone).
+///  4. Goal-aware look-ahead (§5.9): a roll-out ends where it first passes within the goal
+///     tolerance (the drone arrives and leaves the airspace there), so a conflict predicted
+///     after that moment enters neither the time-to-contact term nor the side rule. Without it
+///     a drone approaching its goal sees its straight roll-out overshoot into the neighbours
+///     that arrive next to it and orbits the goal for seconds. The hard checks (braking tubes,
+///     non-cooperative tracks) still use the whole path.
 #include "uvswarm/types.hpp"
 
 namespace uvswarm {
@@ -24,6 +30,9 @@ struct LivenessParams {
   double w_side = 2.0;              ///< weight of passing a conflict on the wrong side, [0, 1e3]
   double side_conflict_m = 3.0;     ///< a neighbour whose closest approach is within this of
                                     ///< contact is a conflict for the side rule [m], [0, 100]
+  double side_cos_max = 1.0;        ///< the side rule applies to a conflict only when the
+                                    ///< cosine between the two mean directions is at most this
+                                    ///< (1: every conflict; 0: only opposing ones), [-1, 1]
   double w_prune = 1.0;             ///< weight of a direction blocked in the masked histogram,
                                     ///< [0, 1e3]
   double stuck_time_s = 6.0;        ///< no progress for this long = stuck [s], (0, 1e4]
@@ -45,6 +54,11 @@ struct LivenessMemory {
 /// while the drone is in recovery (a recovery starts when no progress was made for
 /// stuck_time_s, and the timer restarts when it ends).
 bool update_liveness(const LivenessParams& p, double t_s, double d_goal_m, LivenessMemory& m);
+
+/// Index of the first roll-out sample from which the path has passed within tol_m of the goal:
+/// the smallest k >= 1 whose segment (k-1, k) comes within tol_m of goal (n_samples when never;
+/// 0 when p[0] already is within tol_m).
+int arrival_sample(const Vec2* p, int n_samples, const Vec2& goal_m, double tol_m);
 
 /// Closest approach of two paths sampled at the same times (piecewise linear): returns the
 /// minimum distance and writes the side of b seen from a at that moment along a's direction of
