@@ -35,7 +35,8 @@ GoalRef goal_ref(const UavfParams& P, const PlanInput& in, double goal_rot_rad) 
   const double d_goal = (in.goal_m - in.self.p_m).norm();
   return {std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x()) +
               goal_rot_rad,
-          preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits)};
+          preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits),
+          SmoothRef{}};  // set by plan() from the planner memory
 }
 
 /// B(c) of one candidate over its turn-rate profile (§5.4, §5.7) and whether its direction is
