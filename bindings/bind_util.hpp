@@ -26,8 +26,9 @@ void def_kwargs_init(py::class_<T, Extra...>& cls) {
             for (auto item : kw) {
               const std::string key = py::str(item.first);
               if (key.rfind("_", 0) == 0 || !py::hasattr(obj, key.c_str()))
-                throw std::invalid_argument("unknown field '" + key + "' for " +
-                                            std::string(py::str(obj.get_type().attr("__name__"))));
+                throw std::invalid_argument(
+                    "unknown field '" + key + "' for " +
+                    std::string(py::str(py::type::handle_of(obj).attr("__name__"))));
               py::setattr(obj, key.c_str(), item.second);
             }
             return value;

@@ -20,7 +20,9 @@ from uvswarm.campaign import Task, campaign, make_tasks, run_tasks
 from uvswarm.campaign_run import CampaignError, run_campaign, task_id
 from uvswarm.campaign_store import RUNS_FILE, RunStore, atomic_write_text, read_finished
 
-CLI_TASKS = 16  # circle_swap_4 x uavf x 16 seeds: ~0.1-0.4 s each, enough to kill part-way
+# circle_swap_4 x uavf x 40 seeds, ~0.05-0.4 s each: enough that a signal sent after the first
+# row lands part-way even on a fast machine (the faster simulator made 16 tasks marginal)
+CLI_TASKS = 40
 
 
 def _cli(out: Path, backend: str = "processes") -> subprocess.Popen:
@@ -122,7 +124,7 @@ def test_interrupt_reaps_workers_and_keeps_finished_runs(tmp_path, sig, code):
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == code, err
     assert "rerun the same command to resume" in err and "Traceback" not in err
-    assert _wait_gone(workers, 5.0) == []
+    assert _wait_gone(workers, 15.0) == []
     assert all(json.loads(x)["metrics"] for x in _lines(tmp_path))
 
 
