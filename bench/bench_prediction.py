@@ -27,6 +27,7 @@ from uvswarm import _core as core
 from uvswarm.metrics import compute_metrics
 from uvswarm.scenario import DroneSpec, Scenario
 from uvswarm.simulate import PREDICTORS, simulate
+from bench_ukf import best_time  # the same best-of-n timer as the UKF bench (bench/ is on sys.path when run as a script)
 
 HORIZONS = (1.0, 2.0, 3.0)
 DT = 0.1
@@ -145,15 +146,6 @@ def _polar_fx(ctra: bool):
     return fx
 
 
-def _best(fn, repeat=3) -> float:
-    best = math.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
 def filter_costs(quick: bool) -> dict[str, Any]:
     """Seconds per predict+update (state-message update), C++ batch vs filterpy (pure-Python
     model functions, as a filterpy user writes them)."""
@@ -165,7 +157,7 @@ def filter_costs(quick: bool) -> dict[str, Any]:
     # CA (existing 6-state model)
     x6, P6 = np.r_[z[0], 0, 0], np.eye(6)
     ca = core.CaUkf2D(x6, P6, 1.0, DT)
-    t_cpp = _best(lambda: core.CaUkf2D(x6, P6, 1.0, DT).run_filter(z, R, kind="state", dt=DT)) / K_cpp
+    t_cpp = best_time(lambda: core.CaUkf2D(x6, P6, 1.0, DT).run_filter(z, R, kind="state", dt=DT)) / K_cpp
     phi, Q = core.ca_phi(DT, 2), core.ca_Q(DT, 1.0, 2)
     kf = UnscentedKalmanFilter(6, 4, DT, hx=lambda x: x[:4], fx=lambda x, dt: phi @ x,
                                points=MerweScaledSigmaPoints(6, 1.0, 2.0, 0.0))
@@ -175,7 +167,7 @@ def filter_costs(quick: bool) -> dict[str, Any]:
         for k in range(steps):
             f.predict()
             f.update(z[k])
-    t_fp = _best(lambda: fp_run(kf, K_fp), 1) / K_fp
+    t_fp = best_time(lambda: fp_run(kf, K_fp), 1) / K_fp
     out["ca"] = {"cpp_s": t_cpp, "filterpy_s": t_fp, "ratio": t_fp / t_cpp}
     del ca
     for name, ctra in (("ctrv", False), ("ctra", True)):
@@ -183,18 +175,18 @@ def filter_costs(quick: bool) -> dict[str, Any]:
         x0 = np.r_[z[0, :2], 6.0, 0.3, 0.5, *([0.0] if ctra else [])]
         P0 = np.eye(n) * 0.5
         cls = core.CtraUkf if ctra else core.CtrvUkf
-        t_cpp = _best(lambda: cls(x0, P0, 0.5, 0.3).run_filter(z, R, "state", DT)) / K_cpp
+        t_cpp = best_time(lambda: cls(x0, P0, 0.5, 0.3).run_filter(z, R, "state", DT)) / K_cpp
         Qn = cls(x0, P0, 0.5, 0.3).Q(DT)
         kf = UnscentedKalmanFilter(n, 4, DT, hx=mean_hx, fx=_polar_fx(ctra),
                                    points=MerweScaledSigmaPoints(n, 1.0, 2.0, 0.0))
         kf.x, kf.P, kf.Q, kf.R = x0.copy(), P0.copy(), Qn, R
-        t_fp = _best(lambda: fp_run(kf, K_fp), 1) / K_fp
+        t_fp = best_time(lambda: fp_run(kf, K_fp), 1) / K_fp
         out[name] = {"cpp_s": t_cpp, "filterpy_s": t_fp, "ratio": t_fp / t_cpp}
     x7 = np.r_[z[0], 0, 0, 0.0]
     P7 = np.eye(7) * 0.5
     Pi = np.array(core.mode_transition([2.0, 2.0], DT))
     modes = [("ca", 1.0, 2.0), ("ct", 0.3, 2.0)]
-    t_cpp = _best(lambda: core.Imm(x7, P7, [0.5, 0.5], modes).run_filter(z, R, "state", DT, Pi)) / K_cpp
+    t_cpp = best_time(lambda: core.Imm(x7, P7, [0.5, 0.5], modes).run_filter(z, R, "state", DT, Pi)) / K_cpp
     fs = []
     for kind, q, qw in modes:
         f = UnscentedKalmanFilter(7, 4, DT, hx=lambda x: x[:4],
@@ -203,7 +195,7 @@ def filter_costs(quick: bool) -> dict[str, Any]:
         f.x, f.P, f.Q, f.R = x7.copy(), P7.copy(), np.array(core.mode_Q(kind, DT, q, qw)), R
         fs.append(f)
     imm = IMMEstimator(fs, np.array([0.5, 0.5]), Pi)
-    t_fp = _best(lambda: fp_run(imm, K_fp), 1) / K_fp
+    t_fp = best_time(lambda: fp_run(imm, K_fp), 1) / K_fp
     out["imm_ca_ct"] = {"cpp_s": t_cpp, "filterpy_s": t_fp, "ratio": t_fp / t_cpp}
     out["note"] = ("seconds per predict + state-message update; C++ batch run_filter (GIL "
                    "released) vs filterpy with the C++ model functions as fx (CT/CTRV/CTRA/IMM) "
