@@ -153,6 +153,9 @@ SimConfig parse_config(const py::dict& d) {
   top.get("record_prediction_errors", c.record_prediction_errors);
   top.get("pred_err_horizons_s", c.pred_err_horizons_s);
   top.get("profile_phases", c.profile_phases);
+  top.get("record_predictions_every", c.record_predictions.every_steps);
+  top.get("record_predictions_samples", c.record_predictions.samples);
+  top.get("record_predictions_max_mb", c.record_predictions.max_mb);
   section(top, "zones", [&](Section& s) {
     s.get("R1_m", c.zones.R1_m);
     s.get("R2_m", c.zones.R2_m);
@@ -229,6 +232,22 @@ py::array_t<T> as_array(const std::vector<T>& v, std::vector<py::ssize_t> shape)
   return a;
 }
 
+/// SimResult::predictions as numpy arrays (prediction_log.hpp; R rows, S samples).
+py::dict predictions_dict(const PredictionLog& p) {
+  const py::ssize_t R = static_cast<py::ssize_t>(p.size());
+  const py::ssize_t S = static_cast<py::ssize_t>(p.samples());
+  py::dict d;
+  d["every_steps"] = p.every_steps;
+  d["offset_s"] = as_array(p.offset_s, {S});
+  d["t_s"] = as_array(p.t_s, {R});
+  d["observer"] = as_array(p.observer, {R});
+  d["target"] = as_array(p.target, {R});
+  d["mean_m"] = as_array(p.mean_m, {R, S, 2});
+  d["cov_m2"] = as_array(p.cov_m2, {R, S, 2, 2});
+  d["truncated_at_s"] = p.truncated_at_s;
+  return d;
+}
+
 py::dict to_dict(const SimResult& r) {
   const py::ssize_t T = r.n_samples, N = r.n_drones;
   py::dict out;
@@ -277,6 +296,7 @@ py::dict to_dict(const SimResult& r) {
     for (int c = 0; c < 5; ++c) ph.mutable_at(k, c) = row[c];
   }
   out["pred_err_horizon"] = ph;
+  if (r.predictions.every_steps > 0) out["predictions"] = predictions_dict(r.predictions);
   out["wall_time_s"] = r.wall_time_s;
   py::dict counters;
   for (const auto& kv : r.counters) counters[py::str(kv.first)] = kv.second;
@@ -314,7 +334,9 @@ void bind_sim(py::module_& m) {
       "Runs one simulation (GIL released) and returns a dict of numpy arrays: ids, radius_m, "
       "goal_m, t_s, p_m (T,N,2), heading_rad, v_mps, omega_radps, threat, status, plan_time_us, "
       "active (T,N), arrived_s (N), event_* (E), pred_err (K,6), pred_err_horizon (K2,5), "
-      "wall_time_s, t_end_s, all_arrived.");
+      "wall_time_s, t_end_s, all_arrived; with record_predictions_every > 0 also "
+      "predictions: a dict (every_steps, offset_s (S), t_s, observer, target (R), "
+      "mean_m (R,S,2), cov_m2 (R,S,2,2), truncated_at_s).");
 
   py::class_<SpatialGrid>(m, "SpatialGrid",
                           "Uniform-grid spatial hash for fixed-radius neighbour queries.")

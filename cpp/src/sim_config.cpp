@@ -121,6 +121,7 @@ void SimConfig::validate() const {
     UVSWARM_CHECK(std::abs(h / dt_s - std::round(h / dt_s)) < 1e-6,
                   name << " = " << h << " must be a multiple of dt_s = " << dt_s);
   }
+  record_predictions.validate(prediction_sample_count(horizon_s, dt_s));
   with_prefix("obstacles", [&] { obstacles.validate(); });
   // Planner name and overrides: the planner itself knows its names and ranges.
   std::unique_ptr<Planner> p;

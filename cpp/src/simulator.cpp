@@ -19,6 +19,7 @@
 #include "uvswarm/planner.hpp"
 #include "uvswarm/intent.hpp"
 #include "uvswarm/prediction.hpp"
+#include "uvswarm/prediction_log.hpp"
 #include "uvswarm/predictor.hpp"
 #include "uvswarm/reachability.hpp"
 #include "uvswarm/sensing.hpp"
@@ -90,6 +91,7 @@ struct Agent {
   std::vector<SimEvent> events;
   std::vector<PredErrorRow> pred_err;
   std::vector<PredHorizonRow> pred_err_horizon;
+  PredictionLog pred_log;  ///< this step's predictions (SimConfig::record_predictions)
   // Scratch reused between steps (no heap churn in the hot loop).
   std::vector<int> neighbours;
   std::vector<NeighbourTrack> tracks_out;
@@ -171,6 +173,12 @@ struct Simulator::Impl {
   void phase2(std::size_t i);
   void record_sample(bool with_decisions);
   void merge_events();
+  void merge_predictions();
+  /// Step k records the planners' predictions (opt-in, every k-th step, until the cap).
+  bool records_predictions() const {
+    return cfg.record_predictions.on() && k % cfg.record_predictions.every_steps == 0 &&
+           std::isnan(rec.predictions.truncated_at_s);
+  }
   bool finished() const {
     return k >= k_max || std::none_of(active.begin(), active.end(), [](auto f) { return f; });
   }
@@ -218,6 +226,11 @@ void Simulator::Impl::init() {
     rec.goal_m.push_back(d.goal_m.y());
   }
   rec.arrived_s.assign(n, kNaN);
+  if (cfg.record_predictions.on()) {
+    const std::size_t n_pred = prediction_sample_count(cfg.horizon_s, cfg.dt_s);
+    rec.predictions.configure(cfg.record_predictions, n_pred, cfg.dt_s);
+    for (Agent& a : agents) a.pred_log.configure(cfg.record_predictions, n_pred, cfg.dt_s);
+  }
   setup_planners();
 }
 
@@ -418,6 +431,10 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     it = a.tracks.has(it->first) ? std::next(it) : a.last_msg_s.erase(it);
   }
   a.max_threat = static_cast<std::int8_t>(max_threat);
+  if (records_predictions()) {  // exactly the trajectories the planner receives below
+    for (const NeighbourTrack& nt : a.tracks_out)
+      a.pred_log.append(t_s, cfg.drones[i].id, nt.id, nt.prediction);
+  }
 
   PlanInput in;
   in.t_s = t_s;
@@ -605,6 +622,21 @@ void Simulator::Impl::merge_events() {
     a.pred_err.clear();
     a.pred_err_horizon.clear();
   }
+  if (cfg.record_predictions.on()) merge_predictions();
+}
+
+/// This step's prediction rows into the record in drone-id order, or none of them once the
+/// cap would be exceeded (then recording stops and truncated_at_s is set).
+void Simulator::Impl::merge_predictions() {
+  std::size_t rows = 0;
+  for (const Agent& a : agents) rows += a.pred_log.size();
+  if (rows == 0) return;
+  if (rec.predictions.size() + rows > cfg.record_predictions.max_records()) {
+    rec.predictions.truncated_at_s = t();
+    for (Agent& a : agents) a.pred_log.clear_rows();
+    return;
+  }
+  for (std::size_t i : by_id) rec.predictions.take(agents[i].pred_log);
 }
 
 Simulator::Simulator(const SimConfig& cfg) : impl_(std::make_unique<Impl>(cfg)) {

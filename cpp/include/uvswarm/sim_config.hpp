@@ -16,6 +16,7 @@
 #include "uvswarm/fence.hpp"
 #include "uvswarm/kinematics.hpp"
 #include "uvswarm/obstacles.hpp"
+#include "uvswarm/prediction_log.hpp"
 #include "uvswarm/track_manager.hpp"
 #include "uvswarm/types.hpp"
 
@@ -105,6 +106,9 @@ struct SimConfig {
   /// Time the phases of every step into SimResult::counters "prof_ns_<phase>" (issue 10,
   /// cpp/src/phase_profile.hpp); off: no clock is read.
   bool profile_phases = false;
+  /// Record the neighbour predictions every planner used (prediction_log.hpp; off by default:
+  /// every_steps = 0). Memory: 16 + 48 samples bytes per (step, observer, neighbour).
+  PredictionLogParams record_predictions;
 
   /// Throws std::invalid_argument naming the bad field (e.g. "drones[3].radius_m = -1 ...",
   /// "duplicate drone id 7", "planner = 'foo' (known: uavf, vfh_plus, vfh_star)").

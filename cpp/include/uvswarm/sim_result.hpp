@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "uvswarm/prediction_log.hpp"
+
 namespace uvswarm {
 
 enum class EventKind {
@@ -66,6 +68,8 @@ struct SimResult {
   std::vector<SimEvent> events;      ///< sorted by (t, drone, other, kind)
   std::vector<PredErrorRow> pred_err;
   std::vector<PredHorizonRow> pred_err_horizon;
+  /// The predictions the planners used (SimConfig::record_predictions; empty when off).
+  PredictionLog predictions;
   double wall_time_s = 0.0;          ///< wall time of the whole run [s]
   /// Message-integrity counters summed over receivers (auth_*, rej_*, restart_*, flags_*;
   /// docs/threat-model.md), filled by run().
