@@ -12,10 +12,11 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Union
+from typing import Any, Dict, List, Optional, Union
 
 import numpy as np
 
+from .predictions import PredictedTrajectories
 from .scenario import (
     CircleSpec,
     CommsSpec,
@@ -86,6 +87,9 @@ class Result:
         pred_err_horizon: (K2, 5) [t_s, observer, target, horizon_s, err_dist_m]: the
             position predicted horizon_s ago for time t vs the truth at t.
         wall_time_s: wall time of the C++ run [s].
+        predictions: the neighbour trajectories the planners used
+            (:class:`uvswarm.predictions.PredictedTrajectories`), None unless recorded
+            (``simulate(..., record_predictions_every=k)``).
         options: the simulate() overrides that are not Scenario fields (sensing, tracking,
             link, threat, recording), so the run can be replayed exactly.
     """
@@ -111,6 +115,7 @@ class Result:
     pred_err_horizon: np.ndarray = field(default_factory=lambda: np.zeros((0, 5)))
     wall_time_s: float = 0.0
     options: Dict[str, Any] = field(default_factory=dict)
+    predictions: Optional[PredictedTrajectories] = None
 
     # ------------------------------------------------------------------ derived
     @property
@@ -160,6 +165,8 @@ class Result:
             "scenario": scenario_to_dict(self.scenario),
         }
         arrays["meta_json"] = np.array(json.dumps(meta, default=_json_default))
+        if self.predictions is not None:
+            arrays.update(self.predictions.to_arrays())
         np.savez_compressed(path, **arrays)
 
     @classmethod
@@ -172,6 +179,7 @@ class Result:
                 z["event_t_s"], z["event_drone"], z["event_other"], z["event_kind"],
                 z["event_value"],
             )
+            predictions = PredictedTrajectories.from_arrays(z)  # None in older files
         return cls(
             scenario=scenario_from_dict(meta["scenario"]),
             planner=meta["planner"],
@@ -179,6 +187,7 @@ class Result:
             events=events,
             wall_time_s=float(meta["wall_time_s"]),
             options=dict(meta.get("options", {})),
+            predictions=predictions,
             **arrays,
         )
 

@@ -32,6 +32,8 @@ def save_npz(result: Any, path: str | Path) -> Path:
         result.to_npz(out)
         return out
     arrays = {f: np.asarray(getattr(result, f)) for f in ARRAY_FIELDS}
+    if getattr(result, "predictions", None) is not None:
+        arrays.update(result.predictions.to_arrays())
     np.savez_compressed(
         out, **arrays, format_version=np.int64(FORMAT_VERSION),
         scenario_toml=np.array(dumps_scenario(result.scenario)),
@@ -91,6 +93,11 @@ def _load_npz(p: Path) -> Any:
         kw["seed"] = int(z["seed"])
         kw["wall_time_s"] = float(z["wall_time_s"])
         kw["events"] = json.loads(str(z["events_json"]))
+        from .predictions import PredictedTrajectories
+
+        predictions = PredictedTrajectories.from_arrays(z)  # absent in older files: None
+        if predictions is not None:
+            kw["predictions"] = predictions
     try:
         from .result import Result
     except ImportError:  # the simulator front end not installed yet: a plain record

@@ -13,11 +13,14 @@ import dataclasses
 import logging
 import math
 import numbers
+import warnings
 from typing import Any, Dict, Mapping, Tuple
 
 import numpy as np
 
 from . import _core
+from .predictions import OPTION_KEYS as PREDICTION_KEYS
+from .predictions import PredictedTrajectories
 from .result import Result, events_from_arrays
 from .scenario import FaultsSpec, Scenario
 from .scenario_io import PREDICTORS as SCENARIO_PREDICTORS
@@ -36,6 +39,7 @@ _TOP_LEVEL = (
     "record_prediction_errors",
     "pred_err_horizons_s",
     "profile_phases",
+    *PREDICTION_KEYS,
 )
 
 #: Sections of the C++ config and their keys (``section__key=value`` overrides).
@@ -244,7 +248,10 @@ def simulate(
             exactly and does not depend on drone order or ``threads``.
         threads: worker threads over drones inside a step.
         **overrides: see :data:`OVERRIDE_KEYS`, e.g. ``bearing_sigma_rad=0.02``,
-            ``latency_s=0.2``, ``tracking__q_jerk=2.0``, ``record_prediction_errors=False``.
+            ``latency_s=0.2``, ``tracking__q_jerk=2.0``, ``record_prediction_errors=False``,
+            ``record_predictions_every=5`` (keep the planners' neighbour predictions every 5th
+            step in ``Result.predictions``; ``record_predictions_samples``,
+            ``record_predictions_max_mb``: see :mod:`uvswarm.predictions`).
 
     Raises:
         ValueError: for any bad value (the message names the field), TypeError for a
@@ -260,6 +267,14 @@ def simulate(
     )
     if not math.isfinite(t_end):
         raise RuntimeError("simulator returned a non-finite end time")
+    predictions = None
+    if "predictions" in raw:
+        predictions = PredictedTrajectories.from_raw(raw["predictions"])
+    if predictions is not None and predictions.truncated:
+        warnings.warn(
+            f"record_predictions_max_mb = {options.get('record_predictions_max_mb', 256.0)} MiB "
+            f"reached: predictions recorded only before t = {predictions.truncated_at_s:g} s "
+            "(Result.predictions.truncated_at_s)", RuntimeWarning, stacklevel=2)
     return Result(
         scenario=ran,
         options=options,
@@ -285,4 +300,5 @@ def simulate(
         pred_err=np.asarray(raw["pred_err"], dtype=float),
         pred_err_horizon=np.asarray(raw["pred_err_horizon"], dtype=float),
         wall_time_s=float(raw["wall_time_s"]),
+        predictions=predictions,
     )
