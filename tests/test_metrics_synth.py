@@ -141,7 +141,9 @@ def fake_simulate(scenario: Scenario, planner: str = "uavf", seed: int = 0,
     lateral wiggle), arriving at step ceil(L / (v dt)). No avoidance at all."""
     if planner not in FAKE_SPEED:
         raise ValueError(f"unknown planner {planner!r}")
-    if set(overrides) - {"pred_err_horizons_s", "predictor"}:
+    # the recording options of `uvswarm run` are accepted; the fake records no predictions
+    if set(overrides) - {"pred_err_horizons_s", "predictor", "record_predictions_every",
+                         "record_predictions_samples"}:
         raise ValueError(f"unknown simulate() override(s) {sorted(overrides)}")
     v = FAKE_SPEED[planner] * (1.0 + 0.01 * seed)
     dt = scenario.dt_s

@@ -99,3 +99,97 @@ def test_headless_chromium_renders_a_non_blank_replay(tmp_path):
     assert blue.sum() > 100
     # the frame in the address changes the picture (trails grow): the script ran
     assert np.abs(late - early).sum(axis=2).astype(bool).sum() > 2000
+
+
+# ---------------------------------------------------------------- recorded predictions
+def _dom(page, frag: str, tmp) -> str:
+    cmd = [_browser(), "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+           "--disable-extensions", f"--user-data-dir={tmp / 'prof'}",
+           "--virtual-time-budget=5000", "--dump-dom", page.as_uri() + frag]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=180, check=False).stdout
+
+
+def _footer(dom: str) -> str:
+    m = re.search(r'<footer id="foot">(.*?)</footer>', dom, re.S)
+    assert m, "no footer in the rendered page"
+    return m.group(1)
+
+
+def test_recorded_predictions_are_drawn_per_observer(tmp_path):
+    """`uvswarm run` records predictions for a small swarm; the page draws them (pixels
+    change with the layer off, fewer trajectories for one observer) and drops the footer's
+    'not stored' remark."""
+    from uvswarm.resultio import load_npz
+
+    run = tmp_path / "run"
+    assert main(["run", "scenario2", "--out", str(run)]) == 0
+    r = load_npz(run / "result.npz")
+    p = r.predictions
+    assert p is not None and p.every_steps == 1  # 3 drones: auto rule records every step
+    assert main(["replay", str(run)]) == 0
+    page = run / "replay.html"
+    d = _data_of(page.read_text(encoding="utf-8"))["pred"]
+    # the instant with the most rows; the page's rows there are the Result's
+    times, counts = np.unique(p.t_s, return_counts=True)
+    t_star = float(times[np.argmax(counts)])
+    ti = int(np.argmin(np.abs(np.array(d["times"]) - t_star)))
+    rows = np.flatnonzero(np.isclose(p.t_s, t_star))
+    assert d["start"][ti + 1] - d["start"][ti] == rows.size
+    S = p.offset_s.size
+    mean = np.array(d["mean"], float).reshape(-1, S, 2)[d["start"][ti]:d["start"][ti + 1]]
+    assert np.allclose(mean, p.mean_m[rows], atol=0.006)
+    frag = "#t=%.1f" % t_star
+    on = _shot(page, tmp_path / "on.png", frag)
+    off = _shot(page, tmp_path / "off.png", frag + "&pred=0")
+    # below the canvas' caption lines (the layer's caption alone changes ~1000 px)
+    changed = np.abs(on - off).sum(axis=2)[100:720, 10:700] > 30
+    assert changed.sum() > 2000, "the prediction layer draws nothing"
+    obs = int(p.observer[rows[0]])
+    dom = _dom(page, frag + "&obs=%d" % obs, tmp_path)
+    n_rows = int(re.search(r'data-prediction-rows="(\d+)"', dom).group(1))
+    n_one = int(re.search(r'data-predictions="(\d+)"', dom).group(1))
+    assert n_rows == rows.size
+    assert n_one == int((p.observer[rows] == obs).sum()) < n_rows  # one of several observers
+    foot = _footer(dom)
+    assert "Not in the result" not in foot and "Predicted trajectories: recorded" in foot
+
+
+def test_page_without_predictions_has_no_layer():
+    assert replay_data(demo_result())["pred"] is None  # the footer then says what is missing
+
+
+def test_page_keeps_every_mth_decision_above_the_row_cap():
+    from uvswarm.replay_html import _predictions
+    from uvswarm.simulate import simulate
+
+    r = simulate(builtins.get("scenario2"), record_predictions_every=1)
+    full = _predictions(r, [int(i) for i in r.ids])
+    cut = _predictions(r, [int(i) for i in r.ids], max_rows=200)
+    assert full["stride"] == 1 and len(full["obs"]) == r.predictions.n_rows
+    assert cut["stride"] >= 2 and len(cut["obs"]) <= 200 + 6
+    assert len(cut["start"]) == len(cut["times"]) + 1 and cut["start"][-1] == len(cut["obs"])
+    assert cut["every_s"] == pytest.approx(cut["stride"] * r.dt_s)
+
+
+def test_run_records_predictions_by_rule():
+    import argparse
+
+    from uvswarm.cli import UserError, _prediction_recording
+    from uvswarm.predictions import AUTO_BUDGET_ROWS, AUTO_MAX_DRONES
+
+    def ns(mode, every=None):
+        return argparse.Namespace(predictions=mode, predictions_every=every)
+
+    small, big = builtins.get("scenario2"), builtins.get("circle_swap_64")
+    assert len(big.drones) > AUTO_MAX_DRONES
+    assert _prediction_recording(ns("auto"), small)["record_predictions_every"] == 1
+    assert _prediction_recording(ns("auto"), big) == {}
+    assert _prediction_recording(ns("off"), small) == {}
+    opts = _prediction_recording(ns("on"), big)
+    n, steps = len(big.drones), round(big.t_max_s / big.dt_s) + 1
+    every = opts["record_predictions_every"]
+    assert steps / every * n * (n - 1) <= AUTO_BUDGET_ROWS + n * (n - 1)
+    assert steps / (every - 1) * n * (n - 1) > AUTO_BUDGET_ROWS  # the smallest such period
+    assert _prediction_recording(ns("on", 7), big)["record_predictions_every"] == 7
+    with pytest.raises(UserError, match="--predictions-every"):
+        _prediction_recording(ns("off", 3), small)

@@ -16,9 +16,12 @@ void PredictionLogParams::validate(std::size_t n_pred_samples) const {
   UVSWARM_CHECK(every_steps >= 0 && every_steps <= 1000000000,
                 "record_predictions_every = " << every_steps
                                               << " (allowed: [0, 1e9] steps; 0 = off)");
-  UVSWARM_CHECK(samples >= 2 && static_cast<std::size_t>(samples) <= n_pred_samples,
+  // The upper bound depends on the horizon; it binds only when recording (a default of 7
+  // must not reject a short horizon in a run that records nothing).
+  const std::size_t hi = on() ? n_pred_samples : std::size_t(1000000);
+  UVSWARM_CHECK(samples >= 2 && static_cast<std::size_t>(samples) <= hi,
                 "record_predictions_samples = "
-                    << samples << " (allowed: [2, " << n_pred_samples
+                    << samples << " (allowed: [2, " << hi
                     << "] = 2 .. horizon_s/dt_s + 1 samples of the predicted trajectory)");
   check_range("record_predictions_max_mb", max_mb, 0.0, 1e6, true, false);
   UVSWARM_CHECK(max_records() >= 1,

@@ -91,7 +91,8 @@ def _cmd_run(a: argparse.Namespace) -> int:
     from .simulate import simulate
 
     _check_config(a, sc)
-    res = simulate(sc, planner=a.planner, seed=a.seed, threads=a.threads, **pred)
+    res = simulate(sc, planner=a.planner, seed=a.seed, threads=a.threads, **pred,
+                   **_prediction_recording(a, sc))
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     m = compute_metrics(res)
@@ -108,6 +109,21 @@ def _cmd_run(a: argparse.Namespace) -> int:
           f"near_misses={m.near_misses}")
     print("wrote " + ", ".join(str(f) for f in wrote))
     return 0
+
+
+def _prediction_recording(a: argparse.Namespace, sc) -> dict:
+    """simulate() options recording the planners' predictions (for ``uvswarm replay``):
+    ``--predictions auto`` records for at most AUTO_MAX_DRONES drones, ``on`` always, ``off``
+    never; ``--predictions-every`` sets the period, else the worst-case budget does."""
+    from .predictions import AUTO_MAX_DRONES, auto_options
+
+    mode = a.predictions
+    if mode == "off" or (mode == "auto" and len(sc.drones) > AUTO_MAX_DRONES):
+        if a.predictions_every is not None:
+            raise UserError("--predictions-every needs recording on (--predictions on, or auto "
+                            f"with at most {AUTO_MAX_DRONES} drones)")
+        return {}
+    return auto_options(len(sc.drones), sc.t_max_s, sc.dt_s, sc.horizon_s, a.predictions_every)
 
 
 def _check_config(a: argparse.Namespace, sc) -> None:
@@ -318,6 +334,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="ca | ct | imm | intent (default: the scenario's, else the library's)")
     r.add_argument("--out", default="run", help="output directory (default: run)")
     r.add_argument("--gif", action="store_true", help="also write an animated replay")
+    r.add_argument("--predictions", default="auto", choices=("auto", "on", "off"),
+                   help="record the neighbour trajectories each planner predicted, drawn by "
+                   "'uvswarm replay' (default auto: on for at most 50 drones)")
+    r.add_argument("--predictions-every", type=_positive_int, default=None, metavar="STEPS",
+                   help="recording period in control steps (default: the smallest keeping the "
+                   "worst case, every drone tracking every other, within 200,000 rows ~ 70 MiB)")
     r.set_defaults(func=_cmd_run)
     p = sub.add_parser("reproduce", help="the seed's Scenarios 1 and 2 with all planners")
     p.add_argument("--out", default="results", help="output directory (default: results)")

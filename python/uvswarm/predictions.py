@@ -13,6 +13,7 @@ warns. docs/algorithm.md, section "Recorded predictions".
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Dict, Mapping
 
@@ -125,3 +126,24 @@ class PredictedTrajectories:
             if got != shape:
                 raise ValueError(f"predictions.{name} has shape {got}, expected {shape}")
         return p
+
+
+# ---------------------------------------------------------------------- CLI rule
+#: ``uvswarm run`` records predictions by default for swarms of at most this many drones.
+AUTO_MAX_DRONES = 50
+#: Worst-case rows the automatic period allows: every drone tracking every other over the
+#: whole run (≈ 70 MiB at 7 samples; real runs hold far fewer, as tracks end at R3).
+AUTO_BUDGET_ROWS = 200_000
+
+
+def auto_options(n_drones: int, t_max_s: float, dt_s: float, horizon_s: float,
+                 every: int | None = None) -> Dict[str, Any]:
+    """The ``simulate()`` options ``uvswarm run`` uses to record predictions: the period
+    ``every`` [steps] when given, else the smallest one keeping the worst case
+    steps / every x N (N - 1) rows within :data:`AUTO_BUDGET_ROWS`; 7 samples (fewer when
+    the horizon has fewer)."""
+    steps = math.ceil(t_max_s / dt_s - 1e-9) + 1
+    if every is None:
+        every = max(1, math.ceil(steps * n_drones * max(0, n_drones - 1) / AUTO_BUDGET_ROWS))
+    samples = min(7, int(round(horizon_s / dt_s)) + 1)
+    return {"record_predictions_every": int(every), "record_predictions_samples": samples}

@@ -7,10 +7,13 @@ state (marker edge and a table row per drone), and over the horizon each drone's
 (v, ω) arc, i.e. the motion the planner chose at that instant. Controls: play/pause, a scrub
 slider, playback speed, toggles for fences / arcs / trails.
 
-What the :class:`uvswarm.result.Result` does not hold is not invented: the UKF's predicted
-trajectories of the neighbours are not recorded (only their errors, ``pred_err_horizon``), so
-the page shows the commanded arcs and the mean horizon-prediction error per observer at each
-instant, and says so in its footer.
+When the run recorded the planners' predictions (``Result.predictions``: ``uvswarm run``
+does for at most 50 drones, see :mod:`uvswarm.predictions`), the page also draws, for the
+observer chosen in a selector (or by clicking a drone; "all" by default), each neighbour's
+predicted trajectory at the latest recorded decision: a polyline through the recorded samples
+and, at each, a circle of the 1-σ radius of the largest covariance axis. What the result does
+not hold is not invented: without recorded predictions the page shows the commanded arcs and
+the mean horizon-prediction error per observer, and says in its footer what is missing.
 """
 
 from __future__ import annotations
@@ -26,6 +29,9 @@ import numpy as np
 
 #: Frames kept in the page at most (every sample when the run is shorter).
 MAX_FRAMES = 1500
+#: Prediction rows kept in the page at most (≈ 130 B of JSON each at 7 samples); above it
+#: every m-th recorded decision is kept and the footer says so.
+MAX_PREDICTION_ROWS = 40_000
 
 
 def _r(x: np.ndarray, nd: int) -> list:
@@ -54,6 +60,35 @@ def _horizon_error(result: Any, t_frames: np.ndarray, n: int, ids: list[int]) ->
     with np.errstate(invalid="ignore", divide="ignore"):
         out = np.where(cnt > 0, sums / cnt, np.nan)
     return _r(out, 2)
+
+
+def _predictions(result: Any, ids: list[int],
+                 max_rows: int = MAX_PREDICTION_ROWS) -> dict[str, Any] | None:
+    """Recorded predictions grouped by decision time (CSR: rows start[i]..start[i+1] belong
+    to times[i]), observers and targets as columns, or None when the run has none."""
+    p = getattr(result, "predictions", None)
+    if p is None:
+        return None
+    col = {int(i): k for k, i in enumerate(ids)}
+    obs = np.array([col.get(int(o), -1) for o in p.observer], dtype=int)
+    tgt = np.array([col.get(int(g), -1) for g in p.target], dtype=int)
+    keep = (obs >= 0) & (tgt >= 0)
+    times, inv = np.unique(p.t_s, return_inverse=True)
+    stride = 1
+    if keep.sum() > max_rows:  # keep every stride-th decision time
+        stride = math.ceil(keep.sum() / max_rows)
+        keep &= inv % stride == 0
+    rows = np.flatnonzero(keep)  # already ordered by time
+    kept_times, inv_rows = np.unique(p.t_s[rows], return_inverse=True)
+    start = np.searchsorted(inv_rows, np.arange(kept_times.size + 1)) if rows.size else [0]
+    dt = float(result.scenario.dt_s)
+    return {
+        "offset_s": _r(p.offset_s, 3), "every_s": round(p.every_steps * dt * stride, 6),
+        "times": _r(kept_times, 3), "start": [int(v) for v in start],
+        "obs": [int(v) for v in obs[rows]], "tgt": [int(v) for v in tgt[rows]],
+        "mean": _r(p.mean_m[rows], 2), "sigma": _r(p.sigma_m()[rows], 2),
+        "stride": stride, "truncated_at_s": None if not p.truncated else float(p.truncated_at_s),
+    }
 
 
 def replay_data(result: Any, max_frames: int = MAX_FRAMES) -> dict[str, Any]:
@@ -87,6 +122,7 @@ def replay_data(result: Any, max_frames: int = MAX_FRAMES) -> dict[str, Any]:
         "active": [bool(v) for v in np.asarray(result.active, bool)[k].ravel()],
         "arrived_s": _r(result.arrived_s, 2),
         "horizon_err_m": _horizon_error(result, t[k], n, ids),
+        "pred": _predictions(result, ids),
     }
 
 
