@@ -1930,7 +1930,7 @@ def received_power(channel: ChannelParams, range_m: typing.Annotated[numpy.typin
     """
 def run_simulation(config: dict) -> dict:
     """
-    Runs one simulation (GIL released) and returns a dict of numpy arrays: ids, radius_m, goal_m, t_s, p_m (T,N,2), heading_rad, v_mps, omega_radps, threat, status, plan_time_us, active (T,N), arrived_s (N), event_* (E), pred_err (K,6), pred_err_horizon (K2,5), wall_time_s, t_end_s, all_arrived.
+    Runs one simulation (GIL released) and returns a dict of numpy arrays: ids, radius_m, goal_m, t_s, p_m (T,N,2), heading_rad, v_mps, omega_radps, threat, status, plan_time_us, active (T,N), arrived_s (N), event_* (E), pred_err (K,6), pred_err_horizon (K2,5), wall_time_s, t_end_s, all_arrived; with record_predictions_every > 0 also predictions: a dict (every_steps, offset_s (S), t_s, observer, target (R), mean_m (R,S,2), cov_m2 (R,S,2,2), truncated_at_s).
     """
 def saturate_command(limits: KinematicLimits, v_now_mps: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex, v_cmd_mps: typing.SupportsFloat | typing.SupportsIndex, omega_cmd_radps: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
     """
