@@ -193,3 +193,27 @@ def test_run_records_predictions_by_rule():
     assert _prediction_recording(ns("on", 7), big)["record_predictions_every"] == 7
     with pytest.raises(UserError, match="--predictions-every"):
         _prediction_recording(ns("off", 3), small)
+
+
+def test_replay_resimulates_a_run_saved_without_predictions(tmp_path, capsys):
+    from test_metrics_synth import fake_simulate
+    from uvswarm.simulate import simulate
+
+    sc = builtins.get("scenario2")
+    save_npz(simulate(sc, seed=2, latency_s=0.2), tmp_path / "old" / "result.npz")
+    assert main(["replay", str(tmp_path / "old")]) == 0
+    assert "re-simulated with predictions" in capsys.readouterr().err
+    d = _data_of((tmp_path / "old" / "replay.html").read_text(encoding="utf-8"))["pred"]
+    direct = simulate(sc, seed=2, latency_s=0.2, record_predictions_every=1).predictions
+    assert len(d["obs"]) == direct.n_rows
+    assert np.allclose(np.array(d["mean"], float).reshape(direct.mean_m.shape), direct.mean_m,
+                       atol=0.006, equal_nan=True)
+    assert main(["replay", str(tmp_path / "old"), "--predictions", "off",
+                 "--out", str(tmp_path / "off.html")]) == 0
+    assert _data_of((tmp_path / "off.html").read_text(encoding="utf-8"))["pred"] is None
+    # a run the simulator does not reproduce (synthetic): nothing is invented
+    save_npz(fake_simulate(sc, "uavf", 0), tmp_path / "fake" / "result.npz")
+    capsys.readouterr()
+    assert main(["replay", str(tmp_path / "fake")]) == 0
+    assert "did not reproduce the saved trajectories" in capsys.readouterr().err
+    assert _data_of((tmp_path / "fake" / "replay.html").read_text(encoding="utf-8"))["pred"] is None

@@ -223,10 +223,34 @@ def _announce(line: str) -> None:
     print(f"uvswarm campaign: {line}", file=sys.stderr, flush=True)
 
 
+def _replay_predictions(a: argparse.Namespace, res):
+    """The run with the predictions to draw: as saved; or, when it has none, re-simulated
+    with recording (auto: for at most AUTO_MAX_DRONES drones; on: always); off: none drawn."""
+    import dataclasses
+
+    from .predictions import AUTO_MAX_DRONES, rerecord
+
+    if a.predictions == "off":
+        if getattr(res, "predictions", None) is not None and dataclasses.is_dataclass(res):
+            res = dataclasses.replace(res, predictions=None)
+        return res
+    if getattr(res, "predictions", None) is not None:
+        return res
+    if a.predictions == "auto" and len(res.scenario.drones) > AUTO_MAX_DRONES:
+        _status(f"replay: {len(res.scenario.drones)} drones > {AUTO_MAX_DRONES}: predictions "
+                "not re-simulated (--predictions on does)")
+        return res
+    _status("replay: the saved run has no predictions; re-simulating it to record them")
+    res, note = rerecord(res, a.predictions_every)
+    _status(f"replay: {note}")
+    return res
+
+
 def _cmd_replay(a: argparse.Namespace) -> int:
     from .replay_html import write_replay
 
     src, res = _load_result(a.run)
+    res = _replay_predictions(a, res)
     out = Path(a.out) if a.out else src.parent / _out_name(src, "replay.html")
     print(f"wrote {write_replay(res, out)} (self-contained; open it in a browser)")
     return 0
@@ -364,6 +388,12 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("run", help="a run directory of 'uvswarm run' or its result.npz")
     rp.add_argument("--out", default=None,
                     help="output .html (default: replay.html next to the result)")
+    rp.add_argument("--predictions", default="auto", choices=("auto", "on", "off"),
+                    help="draw the planners' predicted trajectories; a run saved without them "
+                    "is re-simulated (deterministic, checked against the saved trajectories) "
+                    "to record them: auto for at most 50 drones, on always, off never")
+    rp.add_argument("--predictions-every", type=_positive_int, default=None, metavar="STEPS",
+                    help="recording period of that re-simulation (default: as 'uvswarm run')")
     rp.set_defaults(func=_cmd_replay)
     c = sub.add_parser(
         "campaign", help="Monte Carlo over scenarios x planners x seeds, or a safety campaign",

@@ -147,3 +147,41 @@ def auto_options(n_drones: int, t_max_s: float, dt_s: float, horizon_s: float,
         every = max(1, math.ceil(steps * n_drones * max(0, n_drones - 1) / AUTO_BUDGET_ROWS))
     samples = min(7, int(round(horizon_s / dt_s)) + 1)
     return {"record_predictions_every": int(every), "record_predictions_samples": samples}
+
+
+def rerecord(result: Any, every: int | None = None) -> tuple[Any, str]:
+    """``result`` with its predictions, re-simulating the run when it has none: the simulator
+    is deterministic in (scenario, planner, seed, options) and recording does not change a
+    run, so the re-run must reproduce the saved trajectories bit for bit; if it does not (a
+    run saved by another version, or not by the simulator) the result is returned unchanged.
+    Returns (result, what was done)."""
+    import dataclasses
+    import warnings
+
+    from .simulate import simulate
+
+    if getattr(result, "predictions", None) is not None:
+        return result, "predictions recorded in the run"
+    sc = result.scenario
+    opts = dict(getattr(result, "options", {}) or {})
+    opts.update(auto_options(len(sc.drones), sc.t_max_s, sc.dt_s, sc.horizon_s, every))
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            again = simulate(sc, planner=str(result.planner), seed=int(result.seed), **opts)
+    except (ValueError, TypeError) as exc:
+        return result, f"not re-simulated ({exc})"
+    if getattr(again, "predictions", None) is None:
+        return result, "the simulator recorded no predictions"
+    same = (np.shape(again.p_m) == np.shape(result.p_m)
+            and np.array_equal(again.p_m, np.asarray(result.p_m), equal_nan=True))
+    if not same:
+        return result, ("re-simulating did not reproduce the saved trajectories (saved by "
+                        "another version, or not by the simulator): no predictions drawn")
+    note = f"re-simulated with predictions every {opts['record_predictions_every']} step(s)"
+    if caught:
+        note += f" ({caught[0].message})"
+    if dataclasses.is_dataclass(result):
+        return dataclasses.replace(result, predictions=again.predictions), note
+    result.predictions = again.predictions
+    return result, note
