@@ -7,7 +7,8 @@ Per scenario, runs recording off, every step, and at the period ``uvswarm run`` 
 (uvswarm.predictions.auto_options), interleaved ``--repeats`` times; reports the best CPU time of
 the calling thread (the C++ loop runs in it with threads=1, so preemption by other processes
 on a loaded machine does not count) and the best C++ wall time (Result.wall_time_s), each with
-its ratio to "off" measured in the same run, the rows
+its ratio to "off" measured in the same run (also for the C++ call alone,
+``_core.run_simulation``, without the Python wrapping of the arrays), the rows
 kept, the bytes they take (16 + 48 S per row, and the numpy arrays' nbytes), the extra bytes
 in the saved .npz and the replay page's size. Off must be bit-identical to a run without the
 option (checked here too). JSON: ``<out>/prediction_log.json`` with the 1-min load average.
@@ -23,11 +24,11 @@ from pathlib import Path
 
 import numpy as np
 
-from uvswarm import builtins
+from uvswarm import _core, builtins
 from uvswarm.predictions import auto_options, bytes_per_row
 from uvswarm.replay_html import write_replay
 from uvswarm.resultio import save_npz
-from uvswarm.simulate import simulate
+from uvswarm.simulate import scenario_config, simulate
 
 
 def _sizes(res, tmp: Path, tag: str) -> dict:
@@ -42,9 +43,14 @@ def bench_scenario(name: str, repeats: int, tmp: Path) -> dict:
     configs = {"off": {}, "every_1": {"record_predictions_every": 1}, "auto": auto}
     best: dict[str, float] = {k: float("inf") for k in configs}
     cpu: dict[str, float] = dict(best)
+    core: dict[str, float] = dict(best)
     last = {}
+    cfg = scenario_config(sc)
     for _ in range(repeats):
         for k, opts in configs.items():  # interleaved: load drifts hit all alike
+            c0 = time.thread_time()
+            _core.run_simulation({**cfg, **opts})
+            core[k] = min(core[k], time.thread_time() - c0)
             c0 = time.thread_time()
             r = simulate(sc, **opts)
             cpu[k] = min(cpu[k], time.thread_time() - c0)
@@ -57,7 +63,8 @@ def bench_scenario(name: str, repeats: int, tmp: Path) -> dict:
     base = _sizes(last["off"], tmp, "off")
     for k, r in last.items():
         p = r.predictions
-        row = {"cpu_s": cpu[k], "cpu_ratio_to_off": cpu[k] / cpu["off"],
+        row = {"core_cpu_s": core[k], "core_cpu_ratio_to_off": core[k] / core["off"],
+               "cpu_s": cpu[k], "cpu_ratio_to_off": cpu[k] / cpu["off"],
                "wall_s": best[k], "wall_ratio_to_off": best[k] / best["off"]}
         if p is not None:
             s = _sizes(r, tmp, k)
