@@ -91,14 +91,14 @@ void heading_law_profile(double omega0_radps, double offset_rad, double gain_ps,
 
 void candidate_profile(const Candidate& c, const CandidateParams& p, std::vector<double>& w_out) {
   w_out.resize(std::size_t(p.n_steps()));
+  const double d_omega = c.d_omega_step >= 0.0 ? c.d_omega_step : p.d_omega_step();
   if (std::isfinite(c.heading_offset_rad)) {
     heading_law_profile(c.omega0_radps, c.heading_offset_rad, c.heading_gain_ps, c.omega_radps,
-                        p.d_omega_step(), p.rollout_dt_s, p.n_steps(), w_out.data());
+                        d_omega, p.rollout_dt_s, p.n_steps(), w_out.data());
     return;
   }
   const int nt = c.n_turn_steps < 0 ? p.n_turn_steps() : std::min(c.n_turn_steps, p.n_steps());
-  turn_rate_profile(c.omega0_radps, c.omega_radps, p.d_omega_step(), p.n_steps(), nt,
-                    w_out.data());
+  turn_rate_profile(c.omega0_radps, c.omega_radps, d_omega, p.n_steps(), nt, w_out.data());
 }
 
 void rollout_profile(const DroneState& s, double v_mps, const double* w, double dt_s, int n_steps,

@@ -47,11 +47,12 @@ void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double
   s.c = c;
   candidate_profile(c, P.cand, w);
   s.terms.sigma_t = sigma_goal_profile(in.self.heading_rad, w.data(), P.cand.rollout_dt_s, K, g.beta_t);
+  const double v_ref = std::isnan(c.v_ref_mps) ? g.v_pref : c.v_ref_mps;  // §5.13
   s.terms.sigma_v = sigma_speed_profile(c.v_mps, w.data(), K, c.omega0_radps,
-                                        P.cand.d_omega_step(), g.v_pref, in.limits);
+                                        P.cand.d_omega_step(), v_ref, in.limits);
   s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);
   s.terms.sigma_d = sigma_direction(c.direction_rad, prev_dir);
-  s.cost = s.terms.total(P.mu) +
+  s.cost = s.terms.total(P.mu) + c.penalty +
            smoothness_cost(P.smooth, in.limits, g.smooth, c.v_mps, c.omega_cmd_radps);
   s.pruned = sc.masked[std::size_t(sector_of(c.direction_rad, P.hist.n_sectors))] != 0;
 }
@@ -113,6 +114,8 @@ void best_continuation(const UavfParams& P, const PlanInput& in, const Scene& sc
     if (i > 0 && cands[i].v_mps == cands[i - 1].v_mps) continue;  // speed-major: one per level
     Candidate c = continuation_candidate(cm, in, P.cand);
     c.v_mps = cands[i].v_mps;
+    c.v_ref_mps = cands[i].v_ref_mps;  // a smooth-set speed level stays one (§5.13)
+    c.penalty = cands[i].penalty;
     score_one(P, in, sc, prev_dir, g, c, w, s);
     const double lb = s.cost + (s.pruned ? P.live.w_prune : 0.0);
     if (lb >= best_e.J) continue;
@@ -197,6 +200,14 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
                   mem.prev_direction_rad},
                  cands);
   const double v_hi = cands.back().v_mps;
+  // §5.13: the smooth set (jerk-limited speeds, ramped turns) after the seed's, which pays
+  // w_rough; n_seed = the seed's candidates (the braking fallback uses only those)
+  const std::size_t n_seed = add_smooth_set(
+      P.profile, in.self, in.limits, in.dt_s, P.cand,
+      smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
+      preferred_speed((in.goal_m - in.self.p_m).norm(), P.v_cruise_mps, P.goal_tolerance_m,
+                      in.limits),
+      cands);
   Scene sc;
   build_scene(P, in, v_hi, mem, sc);
   out.diag.histogram = sc.H;
@@ -276,7 +287,8 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
         chosen = long(idx);
     out.status = PlanStatus::EmergencyStop;
   } else {
-    chosen = long(braking_fallback(P, in, sc, cands));
+    chosen = long(braking_fallback(
+        P, in, sc, std::vector<Candidate>(cands.begin(), cands.begin() + long(n_seed))));
     out.status = PlanStatus::EmergencyStop;
   }
   const Scored& c = chosen == -2 ? cont : sc_c[std::size_t(chosen)];

@@ -49,7 +49,8 @@ double committed_omega_at(const CommittedPrimitive& c, const CandidateParams& ca
   // the profile reaches 0 at most ceil(2·omega_max / d_omega) steps after the turn
   const long n = std::min<long>(k + 1, long(nt) + 4L * long(cand.n_steps()) + 2L);
   std::vector<double> w(static_cast<std::size_t>(n));
-  turn_rate_profile(c.omega0_radps, c.omega_radps, cand.d_omega_step(), int(n), nt, w.data());
+  const double d_omega = c.d_omega_step >= 0.0 ? c.d_omega_step : cand.d_omega_step();
+  turn_rate_profile(c.omega0_radps, c.omega_radps, d_omega, int(n), nt, w.data());
   return k < n ? w[std::size_t(k)] : 0.0;
 }
 
@@ -73,8 +74,10 @@ bool commitment_holds(const CommitParams& cp, const CandidateParams& cand, const
 }
 
 Candidate primitive_candidate(double v_mps, double omega_radps, int n_turn_steps,
-                              const PlanInput& in, const CandidateParams& cand) {
+                              const PlanInput& in, const CandidateParams& cand,
+                              double d_omega_step) {
   Candidate out;
+  out.d_omega_step = d_omega_step;
   out.v_mps = v_mps;
   out.omega_radps = omega_radps;
   out.omega0_radps = std::clamp(in.self.omega_radps, -in.limits.omega_max_radps,
@@ -93,7 +96,8 @@ Candidate continuation_candidate(const CommittedPrimitive& c, const PlanInput& i
                                  const CandidateParams& cand) {
   const long done = std::max(0L, steps_since(c, cand, in.t_s));
   return primitive_candidate(c.v_mps, c.omega_radps,
-                             int(std::max(0L, long(turn_steps(c, cand)) - done)), in, cand);
+                             int(std::max(0L, long(turn_steps(c, cand)) - done)), in, cand,
+                             c.d_omega_step);
 }
 
 void commit_fresh(const Candidate& chosen, const CandidateParams& cand, const PlanInput& in,
@@ -103,6 +107,7 @@ void commit_fresh(const Candidate& chosen, const CandidateParams& cand, const Pl
   out.v_mps = chosen.v_mps;
   out.omega0_radps = chosen.omega0_radps;
   out.omega_radps = chosen.omega_radps;
+  out.d_omega_step = chosen.d_omega_step;
   const int nt = chosen.n_turn_steps < 0 ? cand.n_turn_steps() : chosen.n_turn_steps;
   out.turn_s = double(nt) * cand.rollout_dt_s;
   out.direction_rad = chosen.direction_rad;

@@ -25,9 +25,11 @@ Candidate continuation_candidate(const CommittedPrimitive& c, const PlanInput& i
                                  const CandidateParams& cand);
 
 /// A primitive from the current state: speed v, turn rate profile towards omega for
-/// n_turn_steps roll-out steps, then straight (direction and first command filled in).
+/// n_turn_steps roll-out steps, then straight (direction and first command filled in);
+/// d_omega_step < 0: the planner's turn-acceleration step (Candidate::d_omega_step).
 Candidate primitive_candidate(double v_mps, double omega_radps, int n_turn_steps,
-                              const PlanInput& in, const CandidateParams& cand);
+                              const PlanInput& in, const CandidateParams& cand,
+                              double d_omega_step = -1.0);
 
 /// Turn rate the primitive prescribes for the roll-out step that contains time t_s (the
 /// profile of turn_rate_profile from c.omega0 over c.turn_s, then straight).

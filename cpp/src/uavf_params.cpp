@@ -90,6 +90,16 @@ const std::vector<Spec>& specs() {
                  "1: heading-law candidates beside the turn-then-straight ones (docs 5.10)"),
       UAVF_PARAM("hold_turn_rate", smooth.hold_turn_rate, 0, 1, true,
                  "1: a candidate holding the current turn rate per speed level (docs 5.10)"),
+      UAVF_PARAM("jerk_max_mps3", profile.jerk_max_mps3, 0, 1e4, false,
+                 "jerk limit of the smooth candidate set [m/s³], 0 = no smooth set (docs 5.13)"),
+      UAVF_PARAM("turn_accel_max_radps2", profile.turn_accel_max_radps2, 0.1, 1e4, false,
+                 "turn-acceleration limit of the smooth set [rad/s²] (docs 5.13)"),
+      UAVF_PARAM("lateral_jerk_max_mps3", profile.lateral_jerk_max_mps3, 0, 1e4, false,
+                 "lateral jerk limit v·dω/dt of the smooth set [m/s³], 0 = jerk_max (docs 5.13)"),
+      UAVF_PARAM("smooth_n_speeds", profile.n_speeds, 1, 51, true,
+                 "speed levels of the smooth set, plus its tracking level (docs 5.13)"),
+      UAVF_PARAM("w_rough", profile.w_rough, 0, 1e3, false,
+                 "selection penalty of the seed's non-smooth candidates (docs 5.13)"),
   };
   return s;
 }
@@ -117,6 +127,7 @@ void UavfParams::validate() const {
   live.validate();
   commit.validate();
   smooth.validate();
+  profile.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

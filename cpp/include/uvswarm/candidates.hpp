@@ -50,6 +50,13 @@ struct Candidate {
   /// is the largest |turn rate| it may use. NaN: the turn-then-straight profile above.
   double heading_offset_rad = std::numeric_limits<double>::quiet_NaN();
   double heading_gain_ps = 0.0;  ///< k_h of a heading-law candidate [1/s]
+  /// Turn-rate change per roll-out step of this candidate's profile [rad/s]; < 0 =
+  /// CandidateParams::d_omega_step() (the smooth set of jerk_profile.hpp sets its own, §5.13).
+  double d_omega_step = -1.0;
+  /// Reference speed of sigma_v's speed term [m/s]; NaN = v_pref (the smooth set: the
+  /// jerk-limited tracking level, §5.13).
+  double v_ref_mps = std::numeric_limits<double>::quiet_NaN();
+  double penalty = 0.0;  ///< selection penalty added to B(c) (§5.13: the non-smooth set)
 };
 
 /// Turn-rate profile of the proportional heading law towards a direction e_0 = offset away:

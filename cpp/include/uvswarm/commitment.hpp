@@ -43,6 +43,9 @@ struct CommittedPrimitive {
   /// or a higher level drops the plan (the fence situation changed).
   std::vector<std::pair<int, int>> threats;
   int kept = 0;                ///< decisions since t_s that continued it (diagnostics)
+  /// turn-rate change per roll-out step of its profile [rad/s]; < 0 = the planner's
+  /// omega_accel_max·rollout_dt (a smooth-set primitive ramps slower, §5.13)
+  double d_omega_step = -1.0;
 };
 
 }  // namespace uvswarm

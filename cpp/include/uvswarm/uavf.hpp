@@ -11,6 +11,7 @@
 #include "uvswarm/commitment.hpp"
 #include "uvswarm/cost.hpp"
 #include "uvswarm/histogram.hpp"
+#include "uvswarm/jerk_profile.hpp"
 #include "uvswarm/liveness.hpp"
 #include "uvswarm/planner.hpp"
 #include "uvswarm/smoothing.hpp"
@@ -39,6 +40,7 @@ struct UavfParams {
   LivenessParams live;             ///< time-to-contact cost, passing side, stuck recovery (§5.8)
   CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
   SmoothParams smooth;             ///< command smoothness between decisions (smoothing.hpp, §5.10)
+  JerkProfileParams profile;       ///< smooth candidate set tried first (jerk_profile.hpp, §5.13)
   void validate() const;
 };
 

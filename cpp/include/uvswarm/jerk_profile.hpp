@@ -1,0 +1,68 @@
+#pragma once
+/// @file jerk_profile.hpp
+/// @brief UAVF's smooth candidate set (issue 13, docs/algorithm.md §5.13): commands reachable
+/// *smoothly* from the previous one — the commanded acceleration changes by at most
+/// j_max·dt per period (a jerk limit on the speed) and the turn rate ramps from the current one
+/// by at most alpha_s·dt per roll-out step (a turn-acceleration limit) — tried before the
+/// seed's full candidate set, which stays as the fallback with a selection penalty. Safety is
+/// untouched: every candidate, smooth or not, passes the same braking-safe check (§5.7) on the
+/// command it would fly, and the braking fallback stays the hard brake.
+///
+/// Functions are pure and thread-safe.
+#include <vector>
+
+#include "uvswarm/candidates.hpp"
+#include "uvswarm/kinematics.hpp"
+
+namespace uvswarm {
+
+struct JerkProfileParams {
+  /// Jerk limit of the smooth set's speed profile |a_i - a_{i-1}|/dt [m/s³], [0, 1e4];
+  /// 0 = no smooth set (the seed's candidates only, bit-identical to before §5.13).
+  double jerk_max_mps3 = 0.0;
+  /// Turn-acceleration limit of the smooth set's turn-rate profiles [rad/s²], [0.1, 1e4].
+  double turn_accel_max_radps2 = 8.0;
+  /// Lateral jerk limit v·|dω/dt| of the smooth set [m/s³], [0, 1e4]; 0 = jerk_max_mps3.
+  /// At speed v the turn acceleration is min(turn_accel_max, lateral_jerk_max / v).
+  double lateral_jerk_max_mps3 = 0.0;
+  /// Speed levels of the smooth set over its acceleration window (plus the tracking level),
+  /// [1, 51].
+  int n_speeds = 3;
+  /// Selection penalty of the seed's (non-smooth) candidates, in units of B(c), [0, 1e3]:
+  /// one of them is flown only when it beats every smooth one by more than this (e.g. when no
+  /// smooth candidate is braking-safe).
+  double w_rough = 3.0;
+  /// Throws std::invalid_argument naming the field and its allowed range.
+  void validate() const;
+  bool enabled() const { return jerk_max_mps3 > 0.0; }
+};
+
+/// Acceleration window of one period under the jerk limit: [a_prev - j·dt, a_prev + j·dt]
+/// intersected with [a_min, a_max] and with the accelerations that keep the speed within
+/// [v_min, v_max] after the period; when the intersection is empty, the admissible
+/// acceleration nearest to the jerk window (the jerk limit yields to the kinematic limits).
+void jerk_accel_window(const KinematicLimits& lim, double v_mps, double a_prev_mps2,
+                       double jerk_max_mps3, double dt_s, double& a_lo_mps2, double& a_hi_mps2);
+
+/// Jerk-limited tracking step towards the speed v_target: the largest acceleration magnitude
+/// a (towards the target) from which ramping a down to 0 by j·dt per period still ends at
+/// or before v_target, a²/(2j) + |a|·dt/2 <= |e|, e = v_target - v, i.e.
+/// |a| = j·(-dt/2 + sqrt(dt²/4 + 2|e|/j)), further limited to |a|·dt <= |e| (no overshoot in
+/// the period) and clamped into jerk_accel_window. Returns that acceleration [m/s²].
+double jerk_tracking_accel(const KinematicLimits& lim, double v_mps, double a_prev_mps2,
+                           double v_target_mps, double jerk_max_mps3, double dt_s);
+
+/// With p.enabled(): gives every candidate already in cands (the seed's set) the selection
+/// penalty p.w_rough, then appends the smooth set — speed levels n_speeds evenly over the jerk
+/// window plus the tracking level towards v_pref_mps, ascending; per level the n_turn_rates
+/// target turn rates of generate_candidates and the current turn rate, each reached from the
+/// current turn rate at p.turn_accel_max_radps2 (Candidate::d_omega_step) — with v_ref_mps =
+/// the tracking level's speed (the speed term of sigma_v measures the distance from the
+/// jerk-limited approach of v_pref, not from v_pref itself, which an acceleration-limited
+/// command cannot reach without overshoot). Returns the number of seed candidates (the smooth
+/// ones follow them).
+std::size_t add_smooth_set(const JerkProfileParams& p, const DroneState& s,
+                           const KinematicLimits& lim, double dt_s, const CandidateParams& cp,
+                           double a_prev_mps2, double v_pref_mps, std::vector<Candidate>& cands);
+
+}  // namespace uvswarm
