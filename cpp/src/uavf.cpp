@@ -47,9 +47,13 @@ void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double
   s.c = c;
   candidate_profile(c, P.cand, w);
   s.terms.sigma_t = sigma_goal_profile(in.self.heading_rad, w.data(), P.cand.rollout_dt_s, K, g.beta_t);
-  const double v_ref = std::isnan(c.v_ref_mps) ? g.v_pref : c.v_ref_mps;  // §5.13
-  s.terms.sigma_v = sigma_speed_profile(c.v_mps, w.data(), K, c.omega0_radps,
-                                        P.cand.d_omega_step(), v_ref, in.limits);
+  // §5.13: a smooth candidate's speed is measured from v_pref via its tracking level v_r,
+  // |v - v_r| + |v_r - v_pref| (the seed's |v - v_pref| unless it overshoots the approach)
+  const double v_eval = std::isnan(c.v_ref_mps) ? c.v_mps
+                        : g.v_pref - std::abs(c.v_mps - c.v_ref_mps) -
+                              std::abs(c.v_ref_mps - g.v_pref);
+  s.terms.sigma_v = sigma_speed_profile(v_eval, w.data(), K, c.omega0_radps,
+                                        P.cand.d_omega_step(), g.v_pref, in.limits);
   s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);
   s.terms.sigma_d = sigma_direction(c.direction_rad, prev_dir);
   s.cost = s.terms.total(P.mu) + c.penalty +
@@ -76,6 +80,25 @@ struct Evaluation {
   bool safe() const { return braking_safe && std::isinf(t_hard); }
 };
 
+/// §5.13: a smooth candidate slower than v_pref is checked against the static obstacles on its
+/// roll-out at v_pref too (soft, into t_all): slowing down never removes an obstacle ahead, it
+/// only moves it past the horizon (the jerk-limited speed window made drones crawl to a stop
+/// in front of obstacles on their goal line).
+double obstacle_contact_at_pref(const UavfParams& P, const PlanInput& in, const Candidate& c,
+                                SampledPath& ghost) {
+  if (!in.obstacles || in.obstacles->empty() || std::isnan(c.v_ref_mps)) return HUGE_VAL;
+  const double v_pref = preferred_speed((in.goal_m - in.self.p_m).norm(), P.v_cruise_mps,
+                                        P.goal_tolerance_m, in.limits);
+  if (c.v_mps >= v_pref - 1e-9) return HUGE_VAL;
+  Candidate cg = c;
+  cg.v_mps = v_pref;
+  rollout_candidate(in.self, cg, P.cand, ghost.p_m.data());
+  const auto t = first_obstacle_contact_time(
+      ghost, in.radius_m + P.hist.safety_margin_m, *in.obstacles,
+      P.sweep_backend == 1 ? SweepBackend::FCL : SweepBackend::Analytic);
+  return t ? *t : HUGE_VAL;
+}
+
 Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, const Scored& s,
                     double lb, SampledPath& path, std::vector<Vec2>& own) {
   Evaluation e;
@@ -90,6 +113,10 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   horizon_contact(P, in, sc, path, e.t_all, e.t_nc);
   e.t_hard = P.brake.enabled ? e.t_nc : e.t_all;
   if (!std::isinf(e.t_hard)) return e;
+  {
+    SampledPath ghost = path;
+    e.t_all = std::min(e.t_all, obstacle_contact_at_pref(P, in, c, ghost));
+  }
   // goal-aware look-ahead (liveness.hpp rule 4): nothing after the arrival counts as soft
   const int K = P.cand.n_steps();
   const int k_arr = arrival_sample(path.p_m.data(), K + 1, in.goal_m, P.goal_tolerance_m);
@@ -200,14 +227,6 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
                   mem.prev_direction_rad},
                  cands);
   const double v_hi = cands.back().v_mps;
-  // §5.13: the smooth set (jerk-limited speeds, ramped turns) after the seed's, which pays
-  // w_rough; n_seed = the seed's candidates (the braking fallback uses only those)
-  const std::size_t n_seed = add_smooth_set(
-      P.profile, in.self, in.limits, in.dt_s, P.cand,
-      smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
-      preferred_speed((in.goal_m - in.self.p_m).norm(), P.v_cruise_mps, P.goal_tolerance_m,
-                      in.limits),
-      cands);
   Scene sc;
   build_scene(P, in, v_hi, mem, sc);
   out.diag.histogram = sc.H;
@@ -225,6 +244,16 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     return out;
   }
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
+  // §5.13: the smooth set (jerk-limited speeds, ramped turns) after the seed's, which pays
+  // w_rough — not while stuck (recovery: the seed's set alone); n_seed = the seed's candidates
+  // (the braking fallback uses only those)
+  const std::size_t n_seed =
+      recovering ? cands.size()
+                 : add_smooth_set(P.profile, in.self, in.limits, in.dt_s, P.cand,
+                                  smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
+                                  preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m,
+                                                  in.limits),
+                                  cands);
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
   GoalRef g = goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : 0.0);

@@ -13,6 +13,8 @@ void JerkProfileParams::validate() const {
   check_range("jerk_max_mps3", jerk_max_mps3, 0.0, 1e4);
   check_range("turn_accel_max_radps2", turn_accel_max_radps2, 0.1, 1e4);
   check_range("lateral_jerk_max_mps3", lateral_jerk_max_mps3, 0.0, 1e4);
+  check_range("smooth_omega_max_radps", omega_max_radps, 0.0, 100.0);
+  check_range("w_sharp", w_sharp, 0.0, 1e3);
   UVSWARM_CHECK(n_speeds >= 1 && n_speeds <= 51,
                 "smooth_n_speeds = " << n_speeds << " (allowed: [1, 51])");
   check_range("w_rough", w_rough, 0.0, 1e3);
@@ -39,7 +41,12 @@ double jerk_tracking_accel(const KinematicLimits& lim, double v_mps, double a_pr
   jerk_accel_window(lim, v_mps, a_prev_mps2, jerk_max_mps3, dt_s, a_lo, a_hi);
   const double e = v_target_mps - v_mps;
   const double j = jerk_max_mps3;
-  double mag = j * (-0.5 * dt_s + std::sqrt(0.25 * dt_s * dt_s + 2.0 * std::abs(e) / j));
+  // The discrete ramp-down from |a| gains S(a) = dt·sum_k max(0, |a| - k·j·dt), which exceeds
+  // a²/(2j) + |a|·dt/2 by at most j·dt²/8: that allowance keeps S(a) <= |e| (no overshoot).
+  const double e_eff = std::abs(e) - 0.125 * j * dt_s * dt_s;
+  double mag = e_eff > 0.0 ? j * (-0.5 * dt_s + std::sqrt(0.25 * dt_s * dt_s + 2.0 * e_eff / j))
+                           : 0.0;
+  mag = std::max(mag, std::min(std::abs(e) / dt_s, j * dt_s));  // the last step lands on it
   mag = std::min(mag, std::abs(e) / dt_s);
   return std::clamp(e >= 0.0 ? mag : -mag, a_lo, a_hi);
 }
@@ -92,6 +99,8 @@ std::size_t add_smooth_set(const JerkProfileParams& p, const DroneState& s,
                speeds.end());
   // target turn rates: the seed's levels (generate_candidates) and the current turn rate
   const double w0 = std::clamp(s.omega_radps, -lim.omega_max_radps, lim.omega_max_radps);
+  const double w_cap = p.omega_max_radps > 0.0 ? std::min(p.omega_max_radps, lim.omega_max_radps)
+                                                : lim.omega_max_radps;
   std::vector<double> targets;
   const int nw = cp.n_turn_rates;
   bool has_w0 = false;
@@ -102,6 +111,10 @@ std::size_t add_smooth_set(const JerkProfileParams& p, const DroneState& s,
     has_w0 = has_w0 || std::abs(targets.back() - w0) <= 1e-9;
   }
   if (!has_w0) targets.push_back(w0);
+  if (w_cap < lim.omega_max_radps) {  // the gentlest full turns
+    targets.push_back(-w_cap);
+    targets.push_back(w_cap);
+  }
   const std::size_t n_levels = targets.size();
   std::vector<double> prof(static_cast<std::size_t>(cp.n_steps()));
   cands.reserve(n_seed + speeds.size() * (n_levels + 4));
@@ -113,7 +126,11 @@ std::size_t add_smooth_set(const JerkProfileParams& p, const DroneState& s,
     targets.resize(n_levels);
     for (double f : {-1.0, -0.5, 0.5, 1.0})  // fine steps around the current turn rate
       targets.push_back(std::clamp(w0 + f * d_omega, -lim.omega_max_radps, lim.omega_max_radps));
+    const std::size_t first = cands.size();
     append_level(vs, v_tr, targets, w0, d_omega, s, cp, prof, cands);
+    for (std::size_t i = first; i < cands.size(); ++i)  // sharper than the cap (and than now)
+      if (std::abs(cands[i].omega_radps) > std::max(w_cap, std::abs(w0)) + 1e-9)
+        cands[i].penalty = p.w_sharp;
   }
   return n_seed;
 }

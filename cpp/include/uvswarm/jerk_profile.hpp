@@ -19,12 +19,18 @@ namespace uvswarm {
 struct JerkProfileParams {
   /// Jerk limit of the smooth set's speed profile |a_i - a_{i-1}|/dt [m/s³], [0, 1e4];
   /// 0 = no smooth set (the seed's candidates only, bit-identical to before §5.13).
-  double jerk_max_mps3 = 0.0;
+  double jerk_max_mps3 = 10.0;
   /// Turn-acceleration limit of the smooth set's turn-rate profiles [rad/s²], [0.1, 1e4].
-  double turn_accel_max_radps2 = 8.0;
+  double turn_accel_max_radps2 = 4.0;
   /// Lateral jerk limit v·|dω/dt| of the smooth set [m/s³], [0, 1e4]; 0 = jerk_max_mps3.
   /// At speed v the turn acceleration is min(turn_accel_max, lateral_jerk_max / v).
-  double lateral_jerk_max_mps3 = 0.0;
+  double lateral_jerk_max_mps3 = 30.0;
+  /// Largest |turn rate| of the smooth set [rad/s], [0, 100]; 0 = omega_max. A heading change
+  /// spread over a longer, gentler turn (the turn-rate RMS is quadratic in omega).
+  double omega_max_radps = 0.0;
+  /// Selection penalty of a smooth candidate whose target |turn rate| exceeds omega_max_radps
+  /// [-], [0, 1e3] (it stays available where a sharper turn pays, e.g. at an obstacle).
+  double w_sharp = 0.5;
   /// Speed levels of the smooth set over its acceleration window (plus the tracking level),
   /// [1, 51].
   int n_speeds = 3;
@@ -46,9 +52,10 @@ void jerk_accel_window(const KinematicLimits& lim, double v_mps, double a_prev_m
 
 /// Jerk-limited tracking step towards the speed v_target: the largest acceleration magnitude
 /// a (towards the target) from which ramping a down to 0 by j·dt per period still ends at
-/// or before v_target, a²/(2j) + |a|·dt/2 <= |e|, e = v_target - v, i.e.
-/// |a| = j·(-dt/2 + sqrt(dt²/4 + 2|e|/j)), further limited to |a|·dt <= |e| (no overshoot in
-/// the period) and clamped into jerk_accel_window. Returns that acceleration [m/s²].
+/// or before v_target: a²/(2j) + |a|·dt/2 + j·dt²/8 <= |e|, e = v_target - v (the discrete
+/// ramp-down gains at most the left side), i.e. |a| = j·(-dt/2 + sqrt(dt²/4 + 2(|e| -
+/// j·dt²/8)/j)); at least min(|e|/dt, j·dt) (the last steps land on the target), at most
+/// |e|/dt (no overshoot in the period); clamped into jerk_accel_window. Returns it [m/s²].
 double jerk_tracking_accel(const KinematicLimits& lim, double v_mps, double a_prev_mps2,
                            double v_target_mps, double jerk_max_mps3, double dt_s);
 
