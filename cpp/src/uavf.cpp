@@ -80,23 +80,30 @@ struct Evaluation {
   bool safe() const { return braking_safe && std::isinf(t_hard); }
 };
 
-/// §5.13: a smooth candidate slower than v_pref is checked against the static obstacles on its
-/// roll-out at v_pref too (soft, into t_all): slowing down never removes an obstacle ahead, it
-/// only moves it past the horizon (the jerk-limited speed window made drones crawl to a stop
-/// in front of obstacles on their goal line).
-double obstacle_contact_at_pref(const UavfParams& P, const PlanInput& in, const Candidate& c,
-                                SampledPath& ghost) {
+/// §5.13: a smooth candidate is also checked against the static obstacles on its roll-out at
+/// max(v, v_pref), continued straight to kObstacleLookahead_s, the contact time scaled into
+/// the horizon (soft, into t_all): slowing down never removes an obstacle ahead, it only
+/// moves it past the horizon (the jerk-limited speed window made drones crawl to a stop in
+/// front of obstacles on their goal line), and a ramped turn needs to start earlier.
+constexpr double kObstacleLookahead_s = 5.0;
+
+double obstacle_contact_ahead(const UavfParams& P, const PlanInput& in, const Candidate& c) {
   if (!in.obstacles || in.obstacles->empty() || std::isnan(c.v_ref_mps)) return HUGE_VAL;
   const double v_pref = preferred_speed((in.goal_m - in.self.p_m).norm(), P.v_cruise_mps,
                                         P.goal_tolerance_m, in.limits);
-  if (c.v_mps >= v_pref - 1e-9) return HUGE_VAL;
+  const int K = P.cand.n_steps();
+  const double dtr = P.cand.rollout_dt_s, T = P.cand.horizon_s;
+  const int K_obs = std::max(K, int(std::lround(kObstacleLookahead_s / dtr)));
+  SampledPath ghost{0.0, dtr, std::vector<Vec2>(std::size_t(K_obs + 1))};
   Candidate cg = c;
-  cg.v_mps = v_pref;
+  cg.v_mps = std::max(c.v_mps, v_pref);
   rollout_candidate(in.self, cg, P.cand, ghost.p_m.data());
+  const Vec2 step = ghost.p_m[std::size_t(K)] - ghost.p_m[std::size_t(K - 1)];
+  for (int k = K + 1; k <= K_obs; ++k) ghost.p_m[std::size_t(k)] = ghost.p_m[std::size_t(k - 1)] + step;
   const auto t = first_obstacle_contact_time(
       ghost, in.radius_m + P.hist.safety_margin_m, *in.obstacles,
       P.sweep_backend == 1 ? SweepBackend::FCL : SweepBackend::Analytic);
-  return t ? *t : HUGE_VAL;
+  return t ? *t * T / (double(K_obs) * dtr) : HUGE_VAL;
 }
 
 Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, const Scored& s,
@@ -113,10 +120,7 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   horizon_contact(P, in, sc, path, e.t_all, e.t_nc);
   e.t_hard = P.brake.enabled ? e.t_nc : e.t_all;
   if (!std::isinf(e.t_hard)) return e;
-  {
-    SampledPath ghost = path;
-    e.t_all = std::min(e.t_all, obstacle_contact_at_pref(P, in, c, ghost));
-  }
+  e.t_all = std::min(e.t_all, obstacle_contact_ahead(P, in, c));
   // goal-aware look-ahead (liveness.hpp rule 4): nothing after the arrival counts as soft
   const int K = P.cand.n_steps();
   const int k_arr = arrival_sample(path.p_m.data(), K + 1, in.goal_m, P.goal_tolerance_m);
