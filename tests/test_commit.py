@@ -49,8 +49,12 @@ def _fly(pl: core.Planner, n: int, mem: core.PlannerMemory):
 
 
 def test_free_flight_plan_is_continued_with_its_original_start_time_and_flown_exactly():
+    # the intent format announces a step turn profile: exact only for the seed's candidates
+    # (the smooth set of §5.13 ramps its turns, so it is switched off here)
     mem = core.PlannerMemory()
-    states, outs = _fly(_planner(2), 30, mem)
+    pl = _planner(2)
+    pl.set_param("jerk_max_mps3", 0.0)
+    states, outs = _fly(pl, 30, mem)
     first, t_s, w, turn = outs[0]
     assert not first.diag.continued and abs(w) > 0.1 and t_s == 0.0 and turn > 0.0
     kept = [o for o, *_ in outs[1:]]

@@ -46,9 +46,11 @@ def test_zero_weights_are_the_seed_planner() -> None:
 
 
 def test_heading_law_turns_gently_and_stays_safe() -> None:
+    # the options of §5.10 act on the seed's candidate set: the smooth set (§5.13) off in both
     sc = builtin("scenario1")
-    base = simulate(sc, planner="uavf", seed=0)
-    law = simulate(sc, planner="uavf", seed=0, planner_params={"heading_gain_ps": 1.5})
+    base = simulate(sc, planner="uavf", seed=0, planner_params={"jerk_max_mps3": 0.0})
+    law = simulate(sc, planner="uavf", seed=0,
+                   planner_params={"heading_gain_ps": 1.5, "jerk_max_mps3": 0.0})
     mb, ml = compute_metrics(base), compute_metrics(law)
     assert ml.success and ml.collisions == 0 and ml.obstacle_collisions == 0
     wb, wl = _start_turn(base), _start_turn(law)

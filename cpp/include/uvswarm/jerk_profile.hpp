@@ -37,7 +37,7 @@ struct JerkProfileParams {
   /// Selection penalty of the seed's (non-smooth) candidates, in units of B(c), [0, 1e3]:
   /// one of them is flown only when it beats every smooth one by more than this (e.g. when no
   /// smooth candidate is braking-safe).
-  double w_rough = 3.0;
+  double w_rough = 1.5;
   /// Throws std::invalid_argument naming the field and its allowed range.
   void validate() const;
   bool enabled() const { return jerk_max_mps3 > 0.0; }
