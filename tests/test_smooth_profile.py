@@ -96,7 +96,7 @@ def test_turn_ramp_closed_form_from_straight_flight():
     """At 8 m/s, 90° off the goal: the turn rate ramps by exactly min(α, j_lat/v)·dt per
     period up to its peak (the ramp of turn_rate_profile, not a step)."""
     s = core.DroneState(p_m=np.zeros(2), heading_rad=math.pi / 2, v_mps=8.0)
-    cmds, _ = _fly(_planner(SMOOTH), s, (0.0, -300.0) if False else (300.0, 0.0), 30)
+    cmds, _ = _fly(_planner(SMOOTH), s, (300.0, 0.0), 30)
     w = np.array([c[2] for c in cmds])
     v = np.array([c[1] for c in cmds])
     dw = np.diff(np.concatenate([[0.0], w]))
