@@ -80,11 +80,11 @@ def test_failed_transceiver_no_collision(fault) -> None:
 
 def test_failed_transceiver_changes_what_is_sensed() -> None:
     sc = builtins.get("circle_swap_8")
-    def accepted_per_step(raw):  # runs of different length: compare rates, not totals
-        return raw["counters"]["auth_accepted"] / max(1, len(raw["t_s"]))
-
-    base = accepted_per_step(run(sc))
-    silent = accepted_per_step(run(with_drone(sc, 0, transceiver_fault="no_broadcast")))
+    # the same 5 s window for both (whole runs differ in length and in how long the drones stay
+    # within R2 of each other, which a per-step rate does not remove)
+    short = dataclasses.replace(sc, t_max_s=5.0)
+    base = run(short)["counters"]["auth_accepted"]
+    silent = run(with_drone(short, 0, transceiver_fault="no_broadcast"))["counters"]["auth_accepted"]
     assert silent < base  # nobody hears drone 0
     raw = run(with_drone(sc, 0, transceiver_fault="unrangeable"))
     pe = raw["pred_err"]
