@@ -47,11 +47,16 @@ void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double
   s.c = c;
   candidate_profile(c, P.cand, w);
   s.terms.sigma_t = sigma_goal_profile(in.self.heading_rad, w.data(), P.cand.rollout_dt_s, K, g.beta_t);
-  s.terms.sigma_v = sigma_speed_profile(c.v_mps, w.data(), K, c.omega0_radps,
+  // §5.13: a smooth candidate's speed is measured from v_pref via its tracking level v_r,
+  // |v - v_r| + |v_r - v_pref| (the seed's |v - v_pref| unless it overshoots the approach)
+  const double v_eval = std::isnan(c.v_ref_mps) ? c.v_mps
+                        : g.v_pref - std::abs(c.v_mps - c.v_ref_mps) -
+                              std::abs(c.v_ref_mps - g.v_pref);
+  s.terms.sigma_v = sigma_speed_profile(v_eval, w.data(), K, c.omega0_radps,
                                         P.cand.d_omega_step(), g.v_pref, in.limits);
   s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);
   s.terms.sigma_d = sigma_direction(c.direction_rad, prev_dir);
-  s.cost = s.terms.total(P.mu) +
+  s.cost = s.terms.total(P.mu) + c.penalty +
            smoothness_cost(P.smooth, in.limits, g.smooth, c.v_mps, c.omega_cmd_radps);
   s.pruned = sc.masked[std::size_t(sector_of(c.direction_rad, P.hist.n_sectors))] != 0;
 }
@@ -75,6 +80,32 @@ struct Evaluation {
   bool safe() const { return braking_safe && std::isinf(t_hard); }
 };
 
+/// §5.13: a smooth candidate is also checked against the static obstacles on its roll-out at
+/// max(v, v_pref), continued straight to kObstacleLookahead_s, the contact time scaled into
+/// the horizon (soft, into t_all): slowing down never removes an obstacle ahead, it only
+/// moves it past the horizon (the jerk-limited speed window made drones crawl to a stop in
+/// front of obstacles on their goal line), and a ramped turn needs to start earlier.
+constexpr double kObstacleLookahead_s = 5.0;
+
+double obstacle_contact_ahead(const UavfParams& P, const PlanInput& in, const Candidate& c) {
+  if (!in.obstacles || in.obstacles->empty() || std::isnan(c.v_ref_mps)) return HUGE_VAL;
+  const double v_pref = preferred_speed((in.goal_m - in.self.p_m).norm(), P.v_cruise_mps,
+                                        P.goal_tolerance_m, in.limits);
+  const int K = P.cand.n_steps();
+  const double dtr = P.cand.rollout_dt_s, T = P.cand.horizon_s;
+  const int K_obs = std::max(K, int(std::lround(kObstacleLookahead_s / dtr)));
+  SampledPath ghost{0.0, dtr, std::vector<Vec2>(std::size_t(K_obs + 1))};
+  Candidate cg = c;
+  cg.v_mps = std::max(c.v_mps, v_pref);
+  rollout_candidate(in.self, cg, P.cand, ghost.p_m.data());
+  const Vec2 step = ghost.p_m[std::size_t(K)] - ghost.p_m[std::size_t(K - 1)];
+  for (int k = K + 1; k <= K_obs; ++k) ghost.p_m[std::size_t(k)] = ghost.p_m[std::size_t(k - 1)] + step;
+  const auto t = first_obstacle_contact_time(
+      ghost, in.radius_m + P.hist.safety_margin_m, *in.obstacles,
+      P.sweep_backend == 1 ? SweepBackend::FCL : SweepBackend::Analytic);
+  return t ? *t * T / (double(K_obs) * dtr) : HUGE_VAL;
+}
+
 Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, const Scored& s,
                     double lb, SampledPath& path, std::vector<Vec2>& own) {
   Evaluation e;
@@ -89,6 +120,7 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   horizon_contact(P, in, sc, path, e.t_all, e.t_nc);
   e.t_hard = P.brake.enabled ? e.t_nc : e.t_all;
   if (!std::isinf(e.t_hard)) return e;
+  e.t_all = std::min(e.t_all, obstacle_contact_ahead(P, in, c));
   // goal-aware look-ahead (liveness.hpp rule 4): nothing after the arrival counts as soft
   const int K = P.cand.n_steps();
   const int k_arr = arrival_sample(path.p_m.data(), K + 1, in.goal_m, P.goal_tolerance_m);
@@ -113,6 +145,8 @@ void best_continuation(const UavfParams& P, const PlanInput& in, const Scene& sc
     if (i > 0 && cands[i].v_mps == cands[i - 1].v_mps) continue;  // speed-major: one per level
     Candidate c = continuation_candidate(cm, in, P.cand);
     c.v_mps = cands[i].v_mps;
+    c.v_ref_mps = cands[i].v_ref_mps;  // a smooth-set speed level stays one (§5.13)
+    c.penalty = cands[i].penalty;
     score_one(P, in, sc, prev_dir, g, c, w, s);
     const double lb = s.cost + (s.pruned ? P.live.w_prune : 0.0);
     if (lb >= best_e.J) continue;
@@ -214,6 +248,16 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     return out;
   }
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
+  // §5.13: the smooth set (jerk-limited speeds, ramped turns) after the seed's, which pays
+  // w_rough — not while stuck (recovery: the seed's set alone); n_seed = the seed's candidates
+  // (the braking fallback uses only those)
+  const std::size_t n_seed =
+      recovering ? cands.size()
+                 : add_smooth_set(P.profile, in.self, in.limits, in.dt_s, P.cand,
+                                  smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
+                                  preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m,
+                                                  in.limits),
+                                  cands);
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
   GoalRef g = goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : 0.0);
@@ -276,7 +320,8 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
         chosen = long(idx);
     out.status = PlanStatus::EmergencyStop;
   } else {
-    chosen = long(braking_fallback(P, in, sc, cands));
+    chosen = long(braking_fallback(
+        P, in, sc, std::vector<Candidate>(cands.begin(), cands.begin() + long(n_seed))));
     out.status = PlanStatus::EmergencyStop;
   }
   const Scored& c = chosen == -2 ? cont : sc_c[std::size_t(chosen)];
