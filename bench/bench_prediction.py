@@ -25,6 +25,7 @@ import uvswarm
 from uvswarm import builtins
 from uvswarm import _core as core
 from uvswarm.metrics import compute_metrics
+from uvswarm.prediction_report import rows_within
 from uvswarm.scenario import DroneSpec, Scenario
 from uvswarm.simulate import PREDICTORS, simulate
 from bench_ukf import best_time  # the same best-of-n timer as the UKF bench (bench/ is on sys.path when run as a script)
@@ -71,44 +72,41 @@ def horizon_stats(rows: np.ndarray) -> dict[str, Any]:
     return out
 
 
-def near_stats(r, rows: np.ndarray) -> np.ndarray:
-    """Rows whose observer and target were within R2 when the prediction was made: the only
-    pairs that exchange state messages, so the only ones an intent can reach."""
-    if not len(rows):
-        return rows
-    P, T = np.asarray(r.p_m), np.asarray(r.t_s)
-    ix = {d.id: j for j, d in enumerate(r.scenario.drones)}
-    k0 = np.clip(np.rint((rows[:, 0] - rows[:, 3] - T[0]) / DT).astype(int), 0, len(T) - 1)
-    a = np.array([ix[int(o)] for o in rows[:, 1]])
-    b = np.array([ix[int(o)] for o in rows[:, 2]])
-    return rows[np.linalg.norm(P[k0, a] - P[k0, b], axis=1) <= r.scenario.fence.R2_m]
+def near_stats(r, rows: np.ndarray, radius_m: float | None = None) -> np.ndarray:
+    """Rows whose observer and target were within radius_m (default R2) of each other when the
+    prediction was made (true positions). R2: the pairs that exchange state messages, so the
+    only ones an intent can reach; R3: every pair the fence and the planner use (docs §4.7)."""
+    return rows_within(r, rows, r.scenario.fence.R2_m if radius_m is None else radius_m, DT)
 
 
 def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int,
-              planner_params: dict | None = None) -> list[dict[str, Any]]:
+              planner_params: dict | None = None, predictors: tuple[str, ...] = PREDICTORS,
+              sim_options: dict | None = None) -> list[dict[str, Any]]:
     cells = []
     for name, sc in scs.items():
         for planner in planners:
-            for pred in PREDICTORS:
-                rows, near, outs = [], [], []
+            for pred in predictors:
+                rows, near, near3, outs = [], [], [], []
                 t0 = time.perf_counter()
                 for seed in range(seeds):
                     kw = {"planner_params": planner_params} if planner_params and \
                         planner == "uavf" else {}
                     r = simulate(sc, planner=planner, seed=seed, predictor=pred,
-                                 pred_err_horizons_s=list(HORIZONS), **kw)
+                                 pred_err_horizons_s=list(HORIZONS), **kw, **(sim_options or {}))
                     rows.append(r.pred_err_horizon)
                     near.append(near_stats(r, r.pred_err_horizon))
+                    near3.append(near_stats(r, r.pred_err_horizon, sc.fence.R3_m))
                     m = compute_metrics(r)
                     outs.append({"success": bool(m.success), "path_m": m.total_path_length_m,
                                  "makespan_s": m.makespan_s, "min_gap_m": m.min_gap_m,
                                  "collisions": int(m.collisions)})
                 allr = np.concatenate([x for x in rows if len(x)]) if any(len(x) for x in rows) \
                     else np.zeros((0, 5))
-                alln = np.concatenate([x for x in near if len(x)]) if any(len(x) for x in near) \
-                    else np.zeros((0, 5))
+                alln, all3 = (np.concatenate([x for x in nn if len(x)]) if any(len(x) for x in nn)
+                              else np.zeros((0, 5)) for nn in (near, near3))
                 cell = {"scenario": name, "planner": planner, "predictor": pred, "seeds": seeds,
                         "horizon_error": horizon_stats(allr),
+                        "horizon_error_within_R3": horizon_stats(all3),
                         "horizon_error_within_R2": horizon_stats(alln),
                         "success_rate": float(np.mean([o["success"] for o in outs])),
                         "path_m": float(np.mean([o["path_m"] for o in outs])),
@@ -118,8 +116,10 @@ def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int,
                         "wall_s": time.perf_counter() - t0}
                 e3 = cell["horizon_error"]["3s"]["mean_m"]
                 n3 = cell["horizon_error_within_R2"]["3s"]["mean_m"]
+                r3 = cell["horizon_error_within_R3"]["3s"]["mean_m"]
                 print(f"{name:16s} {planner:9s} {pred:7s} 3s mean "
-                      f"{e3 if e3 is None else round(e3, 2)} m (within R2 "
+                      f"{e3 if e3 is None else round(e3, 2)} m (within R3 "
+                      f"{r3 if r3 is None else round(r3, 2)}, R2 "
                       f"{n3 if n3 is None else round(n3, 2)} m)  success {cell['success_rate']:.2f}"
                       f"  gap {cell['min_gap_m']:.2f}  ({cell['wall_s']:.1f} s)", flush=True)
                 cells.append(cell)
@@ -213,6 +213,9 @@ def main() -> int:
     ap.add_argument("--planner-params", default="", help='JSON of UAVF parameters')
     ap.add_argument("--no-filter-cost", action="store_true", help="skip the filter timing")
     ap.add_argument("--tag", default="", help="suffix of the JSON file name")
+    ap.add_argument("--predictors", default=",".join(PREDICTORS))
+    ap.add_argument("--sim-options", default="",
+                    help='JSON of simulate() overrides, e.g. {"tracking__q_omega": 1.0}')
     a = ap.parse_args()
     seeds = a.seeds or (1 if a.quick else 3)
     scs = scenarios()
@@ -221,7 +224,9 @@ def main() -> int:
     planners = [p for p in a.planners.split(",") if p]
     t0 = time.perf_counter()
     pp = json.loads(a.planner_params) if a.planner_params else None
-    cells = run_cells(scs, planners, seeds, pp)
+    so = json.loads(a.sim_options) if a.sim_options else None
+    preds = tuple(p for p in a.predictors.split(",") if p)
+    cells = run_cells(scs, planners, seeds, pp, preds, so)
     costs = None if a.no_filter_cost else filter_costs(a.quick)
     out = {"bench": "prediction", "version": getattr(uvswarm, "__version__", "dev"),
            "machine": platform.machine(), "python": platform.python_version(),
@@ -229,7 +234,9 @@ def main() -> int:
            "predictors": list(PREDICTORS), "settings": "default noise (noisy UV ranging, "
            "bearing sigma 0.01 rad), loss 0, latency 0 (the defaults)",
            "targets": {"uavf_3s_mean_tracking_m": 4.0, "uavf_3s_mean_intent_m": 1.0},
-           "uavf_planner_params": pp or {}, "load_1min": os.getloadavg()[0],
+           "uavf_planner_params": pp or {}, "sim_options": so or {}, "load_1min": os.getloadavg()[0],
+           "pairs": "horizon_error: all observer-neighbour pairs; _within_R3 / _within_R2: pairs "
+           "within R3 / R2 (true distance) when the prediction was made (docs 4.7)",
            "cells": cells, "filter_cost": costs, "wall_s": time.perf_counter() - t0}
     path = Path(a.out)
     path.mkdir(parents=True, exist_ok=True)

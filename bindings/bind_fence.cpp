@@ -56,13 +56,18 @@ void bind_fence(py::module_& m) {
       .def("update", &LinkStateMachine::update, py::arg("zone"), py::arg("t_s"), py::arg("params"))
       .def("can_exchange", &LinkStateMachine::can_exchange, py::arg("zone"));
   py::class_<Intent> in(m, "Intent",
-                        "Announced motion primitive: speed v, turn rate omega for turn_s from t_s, "
-                        "then straight.");
+                        "Announced plan: turn rate omega for turn_s from t_s, then straight; speed "
+                        "v in the period from t_v_s, then towards v_target by accel*dt per period "
+                        "(accel 0: v held).");
   uvswarm_py::def_kwargs_init(in);
   in.def_readwrite("t_s", &Intent::t_s)
       .def_readwrite("v_mps", &Intent::v_mps)
       .def_readwrite("omega_radps", &Intent::omega_radps)
       .def_readwrite("turn_s", &Intent::turn_s)
+      .def_readwrite("t_v_s", &Intent::t_v_s)
+      .def_readwrite("v_target_mps", &Intent::v_target_mps)
+      .def_readwrite("accel_mps2", &Intent::accel_mps2)
+      .def("speed_at_period", &Intent::speed_at_period, py::arg("j"), py::arg("dt_s"))
       .def("validate", &Intent::validate);
   py::class_<StateMessage> sm(m, "StateMessage", "Timestamped motion state broadcast over lambda2.");
   uvswarm_py::def_kwargs_init(sm);

@@ -117,6 +117,8 @@ void bind_data(py::module_& m) {
       .def_readonly("candidates_feasible", &PlanDiagnostics::candidates_feasible)
       .def_readonly("replanned", &PlanDiagnostics::replanned)
       .def_readonly("continued", &PlanDiagnostics::continued)
+      .def_readonly("plan_v_target_mps", &PlanDiagnostics::plan_v_target_mps)
+      .def_readonly("plan_accel_mps2", &PlanDiagnostics::plan_accel_mps2)
       .def_readonly("lookahead_nodes", &PlanDiagnostics::lookahead_nodes);
 
   py::class_<PlanOutput>(m, "PlanOutput")

@@ -166,6 +166,23 @@ def test_payload_and_hmac_match_python_oracle() -> None:
         uvswarm.compute_mac(b"short", m, 1)
 
 
+def test_intent_extension_with_speed_plan_matches_python_oracle() -> None:
+    """Version 3: the 69-byte payload + 8 float64 intent fields (heading, t_s, v, omega,
+    turn_s, t_v_s, v_target, accel) under the tag; every field is covered by it."""
+    key = bytes(range(32))
+    m = msg(7, 12.3, [1.5, -2.25], [0.5, 3.0])
+    m.has_intent, m.heading_rad = True, 0.25
+    m.intent = uvswarm.Intent(t_s=12.0, v_mps=4.0, omega_radps=-0.5, turn_s=0.3, t_v_s=12.2,
+                              v_target_mps=8.0, accel_mps2=6.0)
+    base = struct.pack("<BiQ7d", 3, m.sender_id, 42, m.timestamp_s, *m.p_m, *m.v_mps, *m.a_mps2)
+    ext = struct.pack("<8d", 0.25, 12.0, 4.0, -0.5, 0.3, 12.2, 8.0, 6.0)
+    assert uvswarm.canonical_payload(m, 42) == base
+    tag = uvswarm.compute_mac(key, m, 42)
+    assert tag == hmac.new(key, base + ext, hashlib.sha256).digest()
+    m.intent.accel_mps2 = 5.0  # the speed plan is authenticated
+    assert uvswarm.compute_mac(key, m, 42) != tag
+
+
 def test_verifier_rejects_bad_mac_unknown_sender_reused_seq() -> None:
     key = uvswarm.derive_swarm_key(1)
     v = uvswarm.MessageVerifier(key, [1, 2])

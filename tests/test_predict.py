@@ -43,6 +43,33 @@ def test_intent_prediction_exact_for_neighbours_flying_their_primitive():
     assert np.mean(e_ca[:, 4]) > 1e-3
 
 
+@pytest.mark.parametrize("v0,v_target,accel,w,turn", [(2.0, 8.0, 6.0, 1.5, 0.7),
+                                                      (9.0, 0.0, 6.0, -0.9, 0.3),
+                                                      (5.0, 5.0, 3.0, 0.0, 0.0)])
+def test_intent_speed_plan_exact_for_a_sender_flying_it(v0, v_target, accel, w, turn):
+    """A sender decides at t_v = 0.4 s: speed v0 for that period, then towards v_target by
+    accel*dt per period (its own loop here, not Intent.speed_at_period), turning at w for turn
+    from t_s = 0.4 s. Predicted from each later message (with latency): exact to 1e-9 m."""
+    dt, t_v = 0.1, 0.4
+    it = core.Intent(t_s=t_v, v_mps=v0, omega_radps=w, turn_s=turn, t_v_s=t_v,
+                     v_target_mps=v_target, accel_mps2=accel)
+    s = core.DroneState(p_m=np.array([3.0, -1.0]), heading_rad=0.7, v_mps=v0)
+    states, v = [s], v0
+    for j in range(70):
+        if j > 0:
+            v = min(v_target, v + accel * dt) if v_target >= v else max(v_target, v - accel * dt)
+        s = core.arc_step(s, v, w if j < round(turn / dt) else 0.0, dt)
+        states.append(s)
+    worst = 0.0
+    for m in range(1, 8):
+        for lag in range(3):
+            tr = core.predict_along_intent(states[m].p_m, states[m].heading_rad, t_v + m * dt, it,
+                                           t_v + (m + lag) * dt, 3.0, dt)
+            flown = np.array([x.p_m for x in states[m + lag:m + lag + len(tr.mean_m)]])
+            worst = max(worst, float(np.max(np.linalg.norm(np.asarray(tr.mean_m) - flown, axis=1))))
+    assert worst < 1e-9
+
+
 def test_intent_falls_back_to_track_without_messages():
     """Total message loss: no intent ever arrives, so "intent" == the IMM track prediction."""
     a = simulate(parallel_lanes(), predictor="intent", loss_prob=1.0, pred_err_horizons_s=[2.0])
@@ -52,9 +79,11 @@ def test_intent_falls_back_to_track_without_messages():
 
 def _turning_track(model: str) -> tuple[float, list[float]]:
     """A neighbour on a 20 m circle at 6 m/s, state messages + range-bearing for 10 s; error of
-    the 2 s prediction."""
+    the 2 s prediction (the plain models: no decay of acceleration and turn rate over the
+    horizon, which assumes turn-then-straight manoeuvres, docs §4.7)."""
     p = core.TrackManagerParams()
     p.model = model
+    p.horizon_tau_acc_s = p.horizon_tau_omega_s = 0.0
     tm = core.TrackManager(p)
     v, w, dt = 6.0, 0.3, 0.1
     rng = np.random.default_rng(1)
@@ -88,6 +117,39 @@ def test_turn_aware_tracks_beat_ca_on_a_circle():
     # rotating acceleration; the mixture still predicts 3x better than CA alone)
 
 
+@pytest.mark.parametrize("model", ["ct", "imm"])
+def test_horizon_decay_fits_a_turn_then_straight_manoeuvre(model):
+    """A neighbour flies straight, turns at 1.2 rad/s for 0.6 s, then straight again (the UAVF
+    primitive). Predicted 3 s ahead from mid-turn, the horizon with decaying turn rate and
+    acceleration (tau 0.5 s, the default) is far closer than the held-turn extrapolation, which
+    keeps circling; on a straight leg both agree."""
+    def track(tau: float) -> core.TrackManager:
+        p = core.TrackManagerParams()
+        p.model = model
+        p.horizon_tau_acc_s = p.horizon_tau_omega_s = tau
+        return core.TrackManager(p)
+    dt, v = 0.1, 7.0
+    s = core.DroneState(p_m=np.zeros(2), heading_rad=0.0, v_mps=v)
+    states = [s]
+    for k in range(90):
+        s = core.arc_step(s, v, 1.2 if 50 <= k < 56 else 0.0, dt)
+        states.append(s)
+    err = {}
+    for tau in (0.5, 0.0):
+        tm = track(tau)
+        for k in range(54):  # messages up to mid-turn (t = 5.3 s)
+            x = states[k]
+            tm.update_state_message(core.StateMessage(
+                sender_id=1, timestamp_s=k * dt, p_m=x.p_m,
+                v_mps=v * np.array([math.cos(x.heading_rad), math.sin(x.heading_rad)])))
+        tr = tm.predict_trajectory(1, 5.3, 3.0, dt)
+        err[tau] = float(np.linalg.norm(np.asarray(tr.mean_m)[-1] - states[83].p_m))
+        straight = tm.predict_trajectory(1, 5.3, 0.0, dt)  # the current estimate: identical
+        err[("now", tau)] = np.asarray(straight.mean_m)[0]
+    assert err[0.5] < 0.5 * err[0.0], err
+    np.testing.assert_allclose(err[("now", 0.5)], err[("now", 0.0)], atol=1e-12)
+
+
 @pytest.mark.parametrize("pred", PREDICTORS)
 def test_every_predictor_runs_scenario_toml_round_trip(pred):
     sc = parallel_lanes()
@@ -114,7 +176,12 @@ def test_bad_predictor_and_intent_raise_value_error_naming_the_field():
     tm = core.TrackManager()
     for field, it in (("intent.v_mps", core.Intent(v_mps=float("nan"))),
                       ("intent.turn_s", core.Intent(v_mps=1.0, turn_s=-0.5)),
-                      ("intent.omega_radps", core.Intent(omega_radps=float("inf")))):
+                      ("intent.omega_radps", core.Intent(omega_radps=float("inf"))),
+                      ("intent.v_target_mps", core.Intent(v_target_mps=float("nan"))),
+                      ("intent.v_target_mps", core.Intent(v_target_mps=-1.0)),
+                      ("intent.accel_mps2", core.Intent(accel_mps2=-2.0)),
+                      ("intent.accel_mps2", core.Intent(accel_mps2=float("nan"))),
+                      ("intent.t_v_s", core.Intent(t_v_s=float("inf")))):
         msg = core.StateMessage(sender_id=2, timestamp_s=0.0, has_intent=True, intent=it)
         with pytest.raises(ValueError, match=field.replace(".", r"\.")):
             tm.update_state_message(msg)
@@ -125,6 +192,9 @@ def test_bad_predictor_and_intent_raise_value_error_naming_the_field():
         simulate(parallel_lanes(), intent__q_dev_m2ps3=-1.0)
     with pytest.raises(ValueError, match="model"):
         core.TrackManagerParams().model = "foo"
+    for key in ("tracking__horizon_tau_acc_s", "tracking__horizon_tau_omega_s"):
+        with pytest.raises(ValueError, match=key.split("__")[1]):
+            simulate(parallel_lanes(), predictor="imm", **{key: -0.5})
 
 
 def test_cli_predictor_option(tmp_path, capsys):

@@ -24,14 +24,21 @@ std::vector<double> sojourns_of(const TrackManagerParams& p) {
   return {p.sojourn_ca_s, p.sojourn_ct_s};
 }
 
-/// Position rows of the CA transition over t: p + t v + t^2/2 a.
-Eigen::Matrix<double, 2, 7> ca_position_rows(double t) {
+/// Position rows of the CA transition over t: p + t v + g(t) a, g = t^2/2, or with the
+/// acceleration decaying at time constant tau_a (Singer): g = tau^2 (t/tau - 1 + e^{-t/tau}).
+Eigen::Matrix<double, 2, 7> ca_position_rows(double t, double tau_a = HUGE_VAL) {
   Eigen::Matrix<double, 2, 7> H = Eigen::Matrix<double, 2, 7>::Zero();
   H.leftCols<2>().setIdentity();
   H.block<2, 2>(0, 2) = t * Mat2::Identity();
-  H.block<2, 2>(0, 4) = 0.5 * t * t * Mat2::Identity();
+  const double g = std::isfinite(tau_a) && tau_a > 0.0
+                       ? tau_a * tau_a * (t / tau_a - 1.0 + std::exp(-t / tau_a))
+                       : 0.5 * t * t;
+  H.block<2, 2>(0, 4) = g * Mat2::Identity();
   return H;
 }
+
+/// exp(-dt / tau), 1 for tau = 0 (no decay).
+double decay(double dt_s, double tau_s) { return tau_s > 0.0 ? std::exp(-dt_s / tau_s) : 1.0; }
 
 }  // namespace
 
@@ -74,6 +81,8 @@ PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerP
   const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // validated, capped
   const std::vector<ModeModel> modes = modes_of(p);
   const std::size_t M = modes.size();
+  const double tau_a = p.horizon_tau_acc_s > 0.0 ? p.horizon_tau_acc_s : HUGE_VAL;
+  const double f_a = decay(dt_s, p.horizon_tau_acc_s), f_w = decay(dt_s, p.horizon_tau_omega_s);
   std::vector<std::vector<Vec2>> mean(M);
   std::vector<std::vector<Mat2>> cov(M);
   for (std::size_t j = 0; j < M; ++j) {
@@ -83,7 +92,7 @@ PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerP
       cov[j].resize(n);
       for (std::size_t k = 0; k < n; ++k) {
         const double t = dt_s * double(k);
-        const auto H = ca_position_rows(t);
+        const auto H = ca_position_rows(t, tau_a);
         mean[j][k] = H * s.x[j];
         const Mat2 c = H * s.P[j] * H.transpose();
         cov[j][k] = 0.5 * (c + c.transpose()) + m.Q(t).topLeftCorner<2, 2>();
@@ -92,7 +101,14 @@ PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerP
     }
     std::vector<Vec2> vel;
     unscented_position_horizon<7>(
-        s.x[j], s.P[j], [&m](const Vec7& x, double dt) { return m.fx(x, dt); }, dt_s, n,
+        s.x[j], s.P[j],
+        [&](const Vec7& x, double dt) {
+          Vec7 y = m.fx(x, dt);  // the mode's flow over one sample, then the decay
+          y.segment<2>(4) *= f_a;
+          y(6) *= f_w;
+          return y;
+        },
+        dt_s, n,
         SigmaPointParams{}, mean[j], cov[j], &vel);
     for (std::size_t k = 1; k < n; ++k) {  // white jerk + turn-rate noise, closed form
       const double t = dt_s * double(k), t5 = std::pow(t, 5) / 20.0;

@@ -16,6 +16,17 @@ void Intent::validate() const {
   check_finite("intent.omega_radps", omega_radps);
   check_finite("intent.turn_s", turn_s);
   check_nonnegative("intent.turn_s", turn_s);
+  check_finite("intent.t_v_s", t_v_s);
+  check_finite("intent.v_target_mps", v_target_mps);
+  check_nonnegative("intent.v_target_mps", v_target_mps);
+  check_range("intent.accel_mps2", accel_mps2, 0.0, 1e3);
+}
+
+double Intent::speed_at_period(long j, double dt_s) const {
+  if (j <= 0 || accel_mps2 == 0.0) return v_mps;
+  const double dv = accel_mps2 * dt_s * double(j);
+  return v_target_mps >= v_mps ? std::min(v_target_mps, v_mps + dv)
+                               : std::max(v_target_mps, v_mps - dv);
 }
 
 void IntentParams::validate() const {
@@ -32,16 +43,35 @@ double turn_duration_s(double direction_rad, double heading_rad, double omega_ra
   return std::min(t, max_s);
 }
 
+Intent sender_intent(const CommittedPrimitive& c, double t_now_s, double v_mps,
+                     double omega_radps, double fresh_turn_s, double plan_v_target_mps,
+                     double plan_accel_mps2, double v_cap_mps, const KinematicLimits& lim) {
+  Intent it = c.valid && std::abs(v_mps - c.v_mps) <= 1e-9 * std::max(1.0, v_mps)
+                  ? Intent{c.t_s, v_mps, c.omega_radps, c.turn_s}
+                  : Intent{t_now_s, v_mps, omega_radps, fresh_turn_s};
+  it.t_v_s = t_now_s;
+  it.v_target_mps = v_mps;
+  if (std::isfinite(plan_v_target_mps) && plan_accel_mps2 > 0.0) {
+    it.v_target_mps = std::max(0.0, std::min(plan_v_target_mps, v_cap_mps));
+    const double a_lim = it.v_target_mps >= v_mps ? lim.a_max_mps2 : -lim.a_min_mps2;
+    it.accel_mps2 = std::clamp(std::min(plan_accel_mps2, a_lim), 0.0, 1e3);
+  }
+  return it;
+}
+
 namespace {
-/// Advances s over [ta, ta + h] along the primitive (turn while t < t_turn_end).
-DroneState advance(DroneState s, double ta, double h, const Intent& it, double t_turn_end) {
+/// Advances s over [ta, ta + h] (within one control period of dt) along the primitive (turn
+/// while t < t_turn_end) at the speed plan's speed of the period containing ta.
+DroneState advance(DroneState s, double ta, double h, const Intent& it, double t_turn_end,
+                   double dt) {
   if (h <= 0.0) return s;
+  const double v = it.speed_at_period(long(std::floor((ta - it.t_v_s) / dt + 1e-6)), dt);
   const double turn = std::clamp(t_turn_end - ta, 0.0, h);
   // a split within 1e-9 of a step end is rounding of the step grid, not a real split
-  if (turn >= h - 1e-9 * std::max(1.0, h)) return arc_step(s, it.v_mps, it.omega_radps, h);
-  if (turn <= 1e-9 * std::max(1.0, h)) return arc_step(s, it.v_mps, 0.0, h);
-  s = arc_step(s, it.v_mps, it.omega_radps, turn);
-  return arc_step(s, it.v_mps, 0.0, h - turn);
+  if (turn >= h - 1e-9 * std::max(1.0, h)) return arc_step(s, v, it.omega_radps, h);
+  if (turn <= 1e-9 * std::max(1.0, h)) return arc_step(s, v, 0.0, h);
+  s = arc_step(s, v, it.omega_radps, turn);
+  return arc_step(s, v, 0.0, h - turn);
 }
 }  // namespace
 
@@ -67,8 +97,8 @@ PredictedTrajectory predict_along_intent(const Vec2& p_m, double heading_rad, do
   double t = t_msg_s;
   const double lag = std::max(0.0, t0_s - t_msg_s);
   const long whole = long(std::floor(lag / dt_s + 1e-9));
-  for (long k = 0; k < whole; ++k, t += dt_s) s = advance(s, t, dt_s, intent, t_turn_end);
-  s = advance(s, t, t0_s - t, intent, t_turn_end);
+  for (long k = 0; k < whole; ++k, t += dt_s) s = advance(s, t, dt_s, intent, t_turn_end, dt_s);
+  s = advance(s, t, t0_s - t, intent, t_turn_end, dt_s);
   t = t0_s;
   PredictedTrajectory tr;
   tr.t0_s = t0_s;
@@ -78,7 +108,7 @@ PredictedTrajectory predict_along_intent(const Vec2& p_m, double heading_rad, do
   const double var0 = ip.pos_sigma_m * ip.pos_sigma_m;
   for (std::size_t k = 0; k < n; ++k) {
     if (k > 0) {
-      s = advance(s, t, dt_s, intent, t_turn_end);
+      s = advance(s, t, dt_s, intent, t_turn_end, dt_s);
       t += dt_s;
     }
     const double age = t - t_msg_s;

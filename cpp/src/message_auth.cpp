@@ -35,7 +35,7 @@ void check_key(const SwarmKey& key) {
 std::array<std::uint8_t, kPayloadBytes> canonical_payload(const StateMessage& msg,
                                                          std::uint64_t seq) {
   std::array<std::uint8_t, kPayloadBytes> b{};
-  b[0] = msg.has_intent ? 2 : 1;  // version (2: the intent extension follows)
+  b[0] = msg.has_intent ? 3 : 1;  // version (3: the intent extension with speed plan follows)
   const auto id = static_cast<std::uint32_t>(msg.sender_id);
   for (int i = 0; i < 4; ++i) b[1 + i] = static_cast<std::uint8_t>(id >> (8 * i));
   put_u64(&b[5], seq);
@@ -48,9 +48,11 @@ std::array<std::uint8_t, kPayloadBytes> canonical_payload(const StateMessage& ms
 std::vector<std::uint8_t> intent_extension(const StateMessage& msg) {
   if (!msg.has_intent) return {};
   std::vector<std::uint8_t> b(kIntentBytes);
-  const double f[5] = {msg.heading_rad, msg.intent.t_s, msg.intent.v_mps, msg.intent.omega_radps,
-                       msg.intent.turn_s};
-  for (int k = 0; k < 5; ++k) put_f64(&b[std::size_t(8 * k)], f[k]);
+  const Intent& it = msg.intent;
+  const double f[8] = {msg.heading_rad, it.t_s,   it.v_mps,        it.omega_radps,
+                       it.turn_s,       it.t_v_s, it.v_target_mps, it.accel_mps2};
+  static_assert(sizeof(f) == kIntentBytes, "intent extension layout");
+  for (int k = 0; k < 8; ++k) put_f64(&b[std::size_t(8 * k)], f[k]);
   return b;
 }
 

@@ -84,6 +84,8 @@ struct Agent {
   // Phase-1 outputs.
   double v_cmd_mps = 0.0, omega_cmd_radps = 0.0;
   double chosen_direction_rad = 0.0;  ///< the planner's direction (intent turn duration)
+  double plan_v_target_mps = kNaN, plan_accel_mps2 = 0.0;  ///< its speed plan (intent.hpp)
+  double v_cap_mps = HUGE_VAL;        ///< degraded-mode speed cap of the decision
   std::int8_t status = -1;
   std::int8_t max_threat = 0;
   double plan_time_us = kNaN;
@@ -436,7 +438,10 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   const PlanOutput out = planner->plan(in, a.memory);
   a.plan_time_us = thread_cpu_time_us() - t0_us;
   a.v_cmd_mps = out.v_cmd_mps;
-  if (slow) a.v_cmd_mps = std::min(a.v_cmd_mps, cfg.faults.degraded_speed_factor * cfg.limits.v_max_mps);
+  a.v_cap_mps = slow ? cfg.faults.degraded_speed_factor * cfg.limits.v_max_mps : HUGE_VAL;
+  a.v_cmd_mps = std::min(a.v_cmd_mps, a.v_cap_mps);
+  a.plan_v_target_mps = out.diag.plan_v_target_mps;
+  a.plan_accel_mps2 = out.diag.plan_accel_mps2;
   a.omega_cmd_radps = out.omega_cmd_radps;
   a.chosen_direction_rad = out.diag.chosen_direction_rad;
   a.status = static_cast<std::int8_t>(out.status);
@@ -558,12 +563,10 @@ void Simulator::Impl::phase2(std::size_t i) {
   next.v_mps = v;
   next.omega_radps = w;
   if (cfg.drones[i].cooperative) {  // the primitive it now flies, announced from the next step
-    const CommittedPrimitive& c = a.memory.commit;  // UAVF (§5.9): since its start time t_s
-    intent_now[i] = c.valid && std::abs(v - c.v_mps) <= 1e-9 * std::max(1.0, v)
-                        ? Intent{c.t_s, v, c.omega_radps, c.turn_s}
-                        : Intent{t(), v, w,
-                                 turn_duration_s(a.chosen_direction_rad, state[i].heading_rad, w,
-                                                 cfg.horizon_s)};
+    intent_now[i] = sender_intent(  // UAVF's committed primitive (§5.9) and speed plan (§4.7)
+        a.memory.commit, t(), v, w,
+        turn_duration_s(a.chosen_direction_rad, state[i].heading_rad, w, cfg.horizon_s),
+        a.plan_v_target_mps, a.plan_accel_mps2, a.v_cap_mps, cfg.limits);
     has_intent[i] = 1;
   }
   accel_mps2[i] = (next.velocity() - vel0) / cfg.dt_s;

@@ -35,6 +35,8 @@ void TrackManagerParams::validate() const {
   check_positive("init_omega_sigma_radps", init_omega_sigma_radps);
   check_positive("sojourn_ca_s", sojourn_ca_s);
   check_positive("sojourn_ct_s", sojourn_ct_s);
+  check_range("horizon_tau_acc_s", horizon_tau_acc_s, 0.0, 1e3);
+  check_range("horizon_tau_omega_s", horizon_tau_omega_s, 0.0, 1e3);
   check_range("max_msg_age_s", max_msg_age_s, 0.0, 60.0);
   check_range("max_future_s", max_future_s, 0.0, 10.0);
   UVSWARM_CHECK(max_buffered >= 1 && max_buffered <= 10000,

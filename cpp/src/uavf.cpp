@@ -234,6 +234,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     best_continuation(P, in, sc, prev_dir, g, mem.commit, cands, path, own, out.diag, cont,
                       cont_e);
   long chosen = -1;  // index into cands; -2 = the continuation
+  bool braking = false;  // the braking fallback was chosen
   double best_J = HUGE_VAL, t_evade = -1.0;
   bool chosen_free = false;
   if (cont_e.safe()) {  // the margin protects a clear plan only: none when it conflicts or its
@@ -278,6 +279,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   } else {
     chosen = long(braking_fallback(P, in, sc, cands));
     out.status = PlanStatus::EmergencyStop;
+    braking = true;
   }
   const Scored& c = chosen == -2 ? cont : sc_c[std::size_t(chosen)];
   double v = c.c.v_mps, w = c.c.omega_cmd_radps;  // the profile's first step
@@ -285,6 +287,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   out.v_cmd_mps = v;
   out.omega_cmd_radps = w;
   update_smooth_memory(mem.smooth, in.t_s, in.self.v_mps, v, in.dt_s);
+  announce_speed_plan(in.limits, g.v_pref, v, braking, out.diag);
   out.diag.chosen_direction_rad = c.c.direction_rad;
   out.diag.cost = c.cost;
   out.diag.cost_terms = {c.terms.sigma_t, c.terms.sigma_v, c.terms.sigma_h, c.terms.sigma_d};

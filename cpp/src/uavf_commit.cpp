@@ -116,5 +116,17 @@ void commit_fresh(const Candidate& chosen, const CandidateParams& cand, const Pl
   std::sort(out.threats.begin(), out.threats.end());
 }
 
+void announce_speed_plan(const KinematicLimits& lim, double v_pref_mps, double v_cmd_mps,
+                         bool braking, PlanDiagnostics& d) {
+  if (braking) {
+    d.plan_v_target_mps = lim.v_min_mps;
+    d.plan_accel_mps2 = std::abs(lim.a_min_mps2);
+    return;
+  }
+  d.plan_v_target_mps = std::clamp(v_pref_mps, lim.v_min_mps, lim.v_max_mps);
+  d.plan_accel_mps2 = d.plan_v_target_mps >= v_cmd_mps ? std::max(0.0, lim.a_max_mps2)
+                                                      : std::abs(lim.a_min_mps2);
+}
+
 }  // namespace uavf_detail
 }  // namespace uvswarm

@@ -38,4 +38,11 @@ double committed_omega_at(const CommittedPrimitive& c, const CandidateParams& ca
 void commit_fresh(const Candidate& chosen, const CandidateParams& cand, const PlanInput& in,
                   bool recovering, CommittedPrimitive& out);
 
+/// The speed plan announced with the decision (docs §4.7) into d.plan_v_target_mps /
+/// d.plan_accel_mps2: the braking fallback brakes at |a_min| to v_min; any other decision moves
+/// towards the preferred speed v_pref at the acceleration limit (a_max up, |a_min| down) — the
+/// speed UAVF's σ_v steers to in the following periods while nothing else forces a change.
+void announce_speed_plan(const KinematicLimits& lim, double v_pref_mps, double v_cmd_mps,
+                         bool braking, PlanDiagnostics& d);
+
 }  // namespace uvswarm::uavf_detail

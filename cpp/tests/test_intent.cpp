@@ -30,6 +30,32 @@ bool throws_invalid(const Intent& it) {
   return false;
 }
 
+/// The sender with a speed plan: period j flies it.speed_at_period(j) (the plant's command),
+/// turning at omega for n_turn periods from t = 0.
+std::vector<DroneState> fly_plan(DroneState s, const Intent& it, int n_turn, int n, double dt) {
+  std::vector<DroneState> out{s};
+  for (int k = 0; k < n; ++k) {
+    s = arc_step(s, it.speed_at_period(k, dt), k < n_turn ? it.omega_radps : 0.0, dt);
+    out.push_back(s);
+  }
+  return out;
+}
+
+/// Worst |predicted - flown| over messages at every step m <= 8 and latencies of 0..3 periods.
+double worst_plan_error(const DroneState& s0, const Intent& it, int n_turn, double dt) {
+  const auto truth = fly_plan(s0, it, n_turn, 80, dt);
+  double worst = 0.0;
+  for (int m = 0; m <= 8; ++m)
+    for (int lag = 0; lag <= 3; ++lag) {
+      const auto tr = predict_along_intent(truth[std::size_t(m)].p_m,
+                                           truth[std::size_t(m)].heading_rad, m * dt, it,
+                                           IntentParams{}, (m + lag) * dt, 3.0, dt);
+      for (std::size_t k = 0; k < tr.size(); ++k)
+        worst = std::max(worst, (tr.mean_m[k] - truth[std::size_t(m + lag) + k].p_m).norm());
+    }
+  return worst;
+}
+
 }  // namespace
 
 int main() {
@@ -66,7 +92,47 @@ int main() {
   EXPECT_NEAR(turn_duration_s(wrap_angle(2.9 + w * 0.5), 2.9, w, 3.0), 0.5, 1e-12);
   EXPECT_NEAR(turn_duration_s(1.0, 1.0, 0.0, 3.0), 0.0, 0.0);
   EXPECT_NEAR(turn_duration_s(0.5, 0.0, -1.0, 3.0), 0.0, 0.0);  // direction behind the turn
+  // Speed plan: accelerating towards v_target at accel, and braking to rest, while turning.
+  Intent up{0.0, 3.0, 1.2, 0.7, 0.0, 8.0, 6.0};
+  EXPECT_NEAR(up.speed_at_period(0, dt), 3.0, 1e-15);
+  EXPECT_NEAR(up.speed_at_period(2, dt), 4.2, 1e-12);
+  EXPECT_NEAR(up.speed_at_period(50, dt), 8.0, 0.0);  // clamped at the target
+  EXPECT_NEAR(worst_plan_error(s0, up, 7, dt), 0.0, 1e-9);
+  const Intent brake{0.0, 9.0, -0.8, 0.3, 0.0, 0.0, 6.0};
+  EXPECT_NEAR(brake.speed_at_period(20, dt), 0.0, 0.0);
+  EXPECT_NEAR(worst_plan_error(s0, brake, 3, dt), 0.0, 1e-9);
+  // a held-speed prediction of an accelerating sender is off: the plan is what makes it exact
+  Intent held = up;
+  held.accel_mps2 = 0.0;
+  {
+    const auto truth = fly_plan(s0, up, 7, 40, dt);
+    const auto tr = predict_along_intent(s0.p_m, s0.heading_rad, 0.0, held, ip, 0.0, 3.0, dt);
+    EXPECT_TRUE((tr.mean_m.back() - truth[30].p_m).norm() > 5.0);
+  }
+  // sender_intent: the committed primitive keeps its start time; the speed plan starts now and
+  // its acceleration is limited by the plant
+  CommittedPrimitive cm;
+  cm.valid = true;
+  cm.t_s = 1.0;
+  cm.v_mps = 5.0;
+  cm.omega_radps = 0.5;
+  cm.turn_s = 0.5;
+  KinematicLimits lim;
+  const Intent si = sender_intent(cm, 1.3, 5.0, 0.5, 0.0, 8.0, 100.0, HUGE_VAL, lim);
+  EXPECT_NEAR(si.t_s, 1.0, 0.0);
+  EXPECT_NEAR(si.t_v_s, 1.3, 0.0);
+  EXPECT_NEAR(si.accel_mps2, lim.a_max_mps2, 0.0);
+  EXPECT_NEAR(si.v_target_mps, 8.0, 0.0);
+  const Intent sh = sender_intent(cm, 1.3, 6.0, 0.2, 0.4, std::nan(""), 0.0, HUGE_VAL, lim);
+  EXPECT_NEAR(sh.t_s, 1.3, 0.0);  // another speed than the commitment's: a fresh primitive
+  EXPECT_NEAR(sh.accel_mps2, 0.0, 0.0);
+  EXPECT_NEAR(sh.v_target_mps, 6.0, 0.0);
+  EXPECT_NEAR(sender_intent(cm, 1.3, 5.0, 0.5, 0.0, 9.0, 3.0, 7.0, lim).v_target_mps, 7.0, 0.0);
   // bad input
+  EXPECT_TRUE(throws_invalid(Intent{0.0, 1.0, 0.0, 0.0, 0.0, std::nan(""), 1.0}));
+  EXPECT_TRUE(throws_invalid(Intent{0.0, 1.0, 0.0, 0.0, 0.0, -1.0, 1.0}));
+  EXPECT_TRUE(throws_invalid(Intent{0.0, 1.0, 0.0, 0.0, 0.0, 2.0, -1.0}));
+  EXPECT_TRUE(throws_invalid(Intent{0.0, 1.0, 0.0, 0.0, HUGE_VAL, 2.0, 1.0}));
   EXPECT_TRUE(throws_invalid(Intent{0.0, std::nan(""), 0.0, 0.0}));
   EXPECT_TRUE(throws_invalid(Intent{0.0, 1.0, 0.0, -0.1}));
   EXPECT_TRUE(throws_invalid(Intent{0.0, 1.0, HUGE_VAL, 0.1}));

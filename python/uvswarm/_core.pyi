@@ -688,13 +688,21 @@ class LinkStateMachine:
         ...
 class Intent:
     """
-    Announced motion primitive: speed v, turn rate omega for turn_s from t_s, then straight.
+    Announced plan: turn rate omega for turn_s from t_s, then straight; speed v in the period from t_v_s, then towards v_target by accel*dt per period (accel 0: v held).
     """
     def __init__(self, **kwargs) -> None:
         """
         Construct from keyword arguments (unknown keywords raise ValueError).
         """
+    def speed_at_period(self, j: typing.SupportsInt | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        ...
     def validate(self) -> None:
+        ...
+    @property
+    def accel_mps2(self) -> float:
+        ...
+    @accel_mps2.setter
+    def accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def omega_radps(self) -> float:
@@ -709,6 +717,12 @@ class Intent:
     def t_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def t_v_s(self) -> float:
+        ...
+    @t_v_s.setter
+    def t_v_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def turn_s(self) -> float:
         ...
     @turn_s.setter
@@ -719,6 +733,12 @@ class Intent:
         ...
     @v_mps.setter
     def v_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_target_mps(self) -> float:
+        ...
+    @v_target_mps.setter
+    def v_target_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class StateMessage:
     """
@@ -893,6 +913,18 @@ class TrackManagerParams:
         ...
     @gate_prob.setter
     def gate_prob(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon_tau_acc_s(self) -> float:
+        ...
+    @horizon_tau_acc_s.setter
+    def horizon_tau_acc_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon_tau_omega_s(self) -> float:
+        ...
+    @horizon_tau_omega_s.setter
+    def horizon_tau_omega_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def init_acc_sigma_mps2(self) -> float:
@@ -1456,6 +1488,12 @@ class PlanDiagnostics:
         """UAVF: the committed primitive was kept (docs §5.9)."""
     @property
     def replanned(self) -> bool:
+        ...
+    @property
+    def plan_accel_mps2(self) -> float:
+        ...
+    @property
+    def plan_v_target_mps(self) -> float:
         ...
 class PlanOutput:
     @property

@@ -17,7 +17,8 @@ from typing import Any
 from . import builtins
 from .campaign import Task, run_tasks
 from .optional import have
-from .prediction_report import PRED_HORIZONS_S, prediction_rows, render_prediction_table
+from .prediction_report import (PRED_HORIZONS_S, pair_sets, prediction_rows,
+                                render_prediction_table)
 from .report import PLANNER_ORDER, aggregate, render_markdown, write_report
 from .scenario_io import save_scenario
 
@@ -118,11 +119,11 @@ def reproduce(out_dir: str | Path = "results", seeds: int = 10, quick: bool = Fa
     pred_outs, outs = outs[n_main:], outs[:n_main]
     _raise_failed(outs, "runs")
     _raise_failed(pred_outs, "prediction runs")
-    pred_rows = prediction_rows([{"scenario": o["task"]["scenario"],
-                                  "planner": o["task"]["planner"],
-                                  "predictor": dict(o["task"]["options"])["predictor"],
-                                  "pred_err_horizon": o["result"].pred_err_horizon}
-                                 for o in pred_outs])
+    pred_rows = prediction_rows([
+        {"scenario": o["task"]["scenario"], "planner": o["task"]["planner"],
+         "predictor": dict(o["task"]["options"])["predictor"], "metrics": o["metrics"],
+         **{f"pred_err_horizon{k}": v for k, v in pair_sets(o["result"]).items()}}
+        for o in pred_outs])
     metrics = [o["metrics"] for o in outs]
     results = {(o["task"]["scenario"], o["task"]["planner"]): o["result"] for o in outs
                if o["result"] is not None}

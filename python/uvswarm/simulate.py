@@ -59,6 +59,8 @@ _SECTIONS: Dict[str, Tuple[str, ...]] = {
         "init_omega_sigma_radps",
         "sojourn_ca_s",
         "sojourn_ct_s",
+        "horizon_tau_acc_s",
+        "horizon_tau_omega_s",
         "max_future_s",
         "max_buffered",
         "gate_prob",
@@ -71,9 +73,12 @@ _SECTIONS: Dict[str, Tuple[str, ...]] = {
 }
 
 #: Neighbour predictors (docs/algorithm.md section 4.5) and the default: the best one measured
-#: by bench/bench_prediction.py (bench/results/prediction.json).
+#: by bench/bench_prediction.py within R3 (docs §4.7, bench/results/prediction_issue8b.json:
+#: "intent" in Scenario 1, Scenario 2 and the random field, "imm" — intent's fallback — in the
+#: circle swap). The C++ SimConfig keeps "ca" as its struct default; every Python entry point
+#: (simulate, CLI, reproduce, campaigns) passes this one.
 PREDICTORS: Tuple[str, ...] = SCENARIO_PREDICTORS
-DEFAULT_PREDICTOR = "ca"
+DEFAULT_PREDICTOR = "intent"
 
 
 def resolve_predictor(name: Any) -> str:

@@ -1,15 +1,18 @@
 #pragma once
 /// @file intent.hpp
-/// @brief Intent in the state broadcast: the motion primitive a cooperative sender has chosen
-/// and flies (speed v held, turn rate omega for turn_s seconds from t_s, then straight), and
-/// the receiver's prediction along it.
+/// @brief Intent in the state broadcast: the plan a cooperative sender has chosen and flies —
+/// turn rate omega for turn_s seconds from t_s, then straight, and its speed plan (speed v in the
+/// period from t_v_s, then towards v_target by at most accel·dt per control period) — and the
+/// receiver's prediction along it.
 ///
-/// Wire format (docs/algorithm.md section 4.5): the state message (float64 timestamp + p, v, a
-/// as float32 pairs = 32 bytes) gains a 4-byte flags word (bit 0 "intent present") and five
-/// float32 fields: heading, v, omega, turn_s and t_s as an offset to the message timestamp
-/// (24 bytes), 56 bytes in all.
+/// Compact wire format (docs/algorithm.md sections 4.5, 4.7): the state message (float64
+/// timestamp + p, v, a as float32 pairs = 32 bytes) gains a 4-byte flags word (bit 0 "intent
+/// present", bit 1 "speed plan present") and eight float32 fields: heading, v, omega, turn_s,
+/// v_target, accel, and t_s, t_v_s as offsets to the message timestamp (32 bytes), 68 bytes in
+/// all. The authenticated payload carries them as float64 (message_auth.hpp, version 3).
 #include <limits>
 
+#include "uvswarm/commitment.hpp"
 #include "uvswarm/kinematics.hpp"
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/types.hpp"
@@ -21,7 +24,17 @@ struct Intent {
   double v_mps = 0.0;        ///< speed held over the primitive [m/s]
   double omega_radps = 0.0;  ///< turn rate during the turn [rad/s]
   double turn_s = 0.0;       ///< turn duration from t_s [s], >= 0; straight afterwards
-  /// Throws std::invalid_argument naming the field: non-finite values, turn_s < 0, v < 0.
+  // --- speed plan (issue 8; all zero: the speed v is held) ---
+  double t_v_s = 0.0;         ///< start of the control period flown at v_mps (the sender's
+                              ///< latest decision) [s]
+  double v_target_mps = 0.0;  ///< speed the plan moves towards after that period [m/s], >= 0
+  double accel_mps2 = 0.0;    ///< |dv/dt| of the plan: each later period's speed is v moved
+                              ///< towards v_target by accel·dt per period [m/s²], [0, 1e3];
+                              ///< 0 = speed held
+  /// Speed of the control period [t_v + j·dt, t_v + (j+1)·dt) (j <= 0: v_mps).
+  double speed_at_period(long j, double dt_s) const;
+  /// Throws std::invalid_argument naming the field: non-finite values, turn_s < 0, v < 0,
+  /// v_target < 0, accel outside [0, 1e3].
   void validate() const;
 };
 
@@ -48,11 +61,22 @@ struct IntentParams {
 /// omega = 0 or the direction lies behind the turn. (UAVF: exactly its primitive's tau.)
 double turn_duration_s(double direction_rad, double heading_rad, double omega_radps, double max_s);
 
+/// The intent a cooperative sender announces for the period it starts at t_now_s with the
+/// (saturated) command (v, omega): UAVF's committed primitive c (its original start time, turn
+/// rate and turn duration, §5.9) when c is valid and flown at this speed, else the fresh
+/// primitive (t_now, omega, fresh_turn_s); the speed plan from t_now: towards plan_v_target
+/// (NaN: speed held) capped at v_cap, at plan_accel limited to the plant's a_max / |a_min|.
+Intent sender_intent(const CommittedPrimitive& c, double t_now_s, double v_mps,
+                     double omega_radps, double fresh_turn_s, double plan_v_target_mps,
+                     double plan_accel_mps2, double v_cap_mps, const KinematicLimits& lim);
+
 /// Positions of a sender that was at (p_m, heading_rad) at t_msg_s and flies `intent`, at
 /// t0 + k dt (k = 0..n-1, t0 >= t_msg), propagated with the plant's arc step G_B (arc_step) in
-/// steps of dt from t_msg, a step split where the turn ends. Exact for a sender flying the
-/// primitive with commands held per control period dt. Covariance: (pos_sigma^2 +
-/// q_dev t^3/3) I with t = time since the message.
+/// steps of dt from t_msg, a step split where the turn ends, each step at the speed plan's
+/// speed of its control period (Intent::speed_at_period). Exact for a sender flying the
+/// primitive and the speed plan with commands held per control period dt (t_msg and t0 on the
+/// sender's period grid from t_v_s). Covariance: (pos_sigma^2 + q_dev t^3/3) I with t = time
+/// since the message.
 PredictedTrajectory predict_along_intent(const Vec2& p_m, double heading_rad, double t_msg_s,
                                          const Intent& intent, const IntentParams& ip,
                                          double t0_s, double horizon_s, double dt_s);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -70,6 +71,11 @@ struct PlanDiagnostics {
   bool replanned = false;               ///< UAVF: an Emergency triggered immediate replanning
   bool continued = false;               ///< UAVF: the committed primitive was kept (§5.9)
   int lookahead_nodes = 0;              ///< VFH*: A* nodes expanded
+  /// Speed plan of the decision, announced in the intent (intent.hpp, docs §4.7): later periods
+  /// move the speed towards plan_v_target_mps by plan_accel_mps2·dt per period. NaN: none (the
+  /// speed is announced as held).
+  double plan_v_target_mps = std::numeric_limits<double>::quiet_NaN();
+  double plan_accel_mps2 = 0.0;         ///< [m/s²], >= 0
 };
 
 struct PlanOutput {

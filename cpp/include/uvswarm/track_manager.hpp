@@ -52,6 +52,12 @@ struct TrackManagerParams {
   double init_omega_sigma_radps = 1.0;
   double sojourn_ca_s = 2.0;          ///< IMM mean sojourn time in CA [s]
   double sojourn_ct_s = 2.0;          ///< IMM mean sojourn time in CT [s]
+  /// Horizon prediction of CT / IMM tracks (docs/algorithm.md §4.7): the acceleration and the
+  /// turn rate decay over the horizon with these time constants (first-order Markov / Singer
+  /// reading of a manoeuvre: drones turn for a while, then fly straight), [0, 1e3] s, 0 = held
+  /// constant (the plain CA / CT extrapolation). The filters themselves are unchanged.
+  double horizon_tau_acc_s = 0.5;
+  double horizon_tau_omega_s = 0.5;
   // --- message integrity and numerics (docs/threat-model.md, docs/algorithm.md section 4b) ---
   /// State messages stamped more than this after the receiver's clock are rejected, [0, 10] s.
   double max_future_s = 0.1;
