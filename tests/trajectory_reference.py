@@ -16,7 +16,7 @@ from typing import Dict, Iterator, Tuple
 import numpy as np
 
 from uvswarm import builtins
-from uvswarm.simulate import simulate
+from uvswarm.simulate import DEFAULT_PREDICTOR, PREDICTORS, simulate
 
 T_CAP_S = 10.0
 MAX_DRONES = 16
@@ -28,9 +28,10 @@ def cases() -> Iterator[Tuple[str, str, str, float]]:
     for name in builtins.names():
         sc = builtins.get(name)
         if len(sc.drones) <= MAX_DRONES:
-            yield name, "uavf", "ca", min(sc.t_max_s, T_CAP_S)
-    for pred in ("ct", "imm", "intent"):
-        yield "formations_crossing", "uavf", pred, 8.0
+            yield name, "uavf", DEFAULT_PREDICTOR, min(sc.t_max_s, T_CAP_S)
+    for pred in PREDICTORS:
+        if pred != DEFAULT_PREDICTOR:
+            yield "formations_crossing", "uavf", pred, 8.0
     for planner in ("vfh_plus", "orca"):
         yield "random_field_16_s0", planner, "ca", 8.0
 
