@@ -72,6 +72,12 @@ if(UVSWARM_BUILD_PYTHON)
   pybind11_add_module(_core ${UVSWARM_BIND_SOURCES})
   target_link_libraries(_core PRIVATE uvswarm_core)
   target_compile_options(_core PRIVATE -Wall -Wextra)
+  # The bindings are thin wrappers (argument conversion, GIL release, calls into the -O3 core,
+  # where the ukf / imm / ct filters are instantiated once: ca_ukf*.cpp, imm.cpp, ct*_ukf.cpp).
+  # At -O3, GCC's back end on pybind11 code is a third of the module's compile time and buys
+  # nothing measurable at run time (README "Install time"), so they are compiled at -O1.
+  set(UVSWARM_BINDINGS_OPT "-O1" CACHE STRING "Optimisation flag of the binding units (not Debug)")
+  target_compile_options(_core PRIVATE $<$<NOT:$<CONFIG:Debug>>:${UVSWARM_BINDINGS_OPT}>)
   target_compile_definitions(_core PRIVATE UVSWARM_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core DESTINATION uvswarm)
 endif()

@@ -49,6 +49,8 @@ install-dev: deps venv
 	$(PY) -m pip install -q --no-build-isolation -e .
 	$(PY) -m pip install -q --no-deps $(PYRVO)
 
+# The reproduction needs only the plotting and progress extras (not the test oracles or Dask).
+reproduce: EXTRAS = plot,progress
 reproduce: install
 	$(VENV)/bin/uvswarm reproduce --out results
 	@echo "uvswarm is installed in $(VENV): run $(VENV)/bin/uvswarm, or 'source $(VENV)/bin/activate' first"

@@ -62,6 +62,10 @@ struct ConstantAccelerationModel {
 
 /// The CA unscented filter: a UnscentedKalmanFilter<3D> plus the CA process model and the
 /// measurement models of measurement_models.hpp. Value type (copyable, no pointers).
+///
+/// Build cost: the member functions are defined in ca_ukf_impl.hpp and instantiated once, in
+/// cpp/src/ca_ukf2.cpp and ca_ukf3.cpp (`extern template` below), so a unit that uses CaUkf
+/// does not instantiate the unscented transform again (the most expensive code to compile).
 template <int D>
 class CaUkf {
  public:
@@ -77,54 +81,37 @@ class CaUkf {
   /// @param q_jerk white-jerk spectral density [m^2/s^5], > 0
   /// @param dt_s default prediction step [s], > 0
   CaUkf(const VecN& x0, const MatN& P0, double q_jerk, double dt_s,
-        const SigmaPointParams& sp = {})
-      : ukf_(x0, P0, sp), q_jerk_(q_jerk), dt_s_(dt_s) {
-    check_positive("q_jerk", q_jerk);
-    check_positive("dt_s", dt_s);
-  }
+        const SigmaPointParams& sp = {});
 
   const VecN& x() const { return ukf_.x(); }
   const MatN& P() const { return ukf_.P(); }
   double q_jerk() const { return q_jerk_; }
   double dt_s() const { return dt_s_; }
   const UnscentedKalmanFilter<kN>& ukf() const { return ukf_; }
-  void set_state(const VecN& x, const MatN& P) { ukf_.set_state(x, P); }
+  void set_state(const VecN& x, const MatN& P);
 
   /// Predict by dt_s >= 0 (0 is a no-op). Negative dt throws std::invalid_argument:
   /// the filter never runs backwards (see TrackManager for out-of-sequence data).
-  void predict(double dt_s) {
-    check_nonnegative("dt_s", dt_s);
-    if (dt_s == 0.0) return;
-    ukf_.predict([dt_s](const VecN& x) { return Model::fx(x, dt_s); }, Model::Q(dt_s, q_jerk_),
-                 LinearHooks{}, /*Q_known_psd=*/true);
-  }
+  void predict(double dt_s);
   void predict() { predict(dt_s_); }
 
   /// Position measurement z = p + noise.
-  double update_position(const VecD& z_m, const MatD& R) {
-    return ukf_.update(z_m, R, PositionModel<D>{});
-  }
+  double update_position(const VecD& z_m, const MatD& R);
   /// Position + velocity (a broadcast state message).
-  double update_state(const Vec2D& z, const Mat2D& R) { return ukf_.update(z, R, StateModel<D>{}); }
+  double update_state(const Vec2D& z, const Mat2D& R);
   /// Range + bearing (2D) or range + azimuth + elevation (3D) from `observer_m`.
-  double update_range_bearing(const VecD& z, const MatD& R, const VecD& observer_m) {
-    check_all_finite("observer_m", observer_m);
-    return ukf_.update(z, R, RangeBearingModel<D>{observer_m});
-  }
+  double update_range_bearing(const VecD& z, const MatD& R, const VecD& observer_m);
   /// Range only from `observer_m`.
-  double update_range(double range_m, double range_var_m2, const VecD& observer_m) {
-    check_all_finite("observer_m", observer_m);
-    check_finite("range_m", range_m);
-    check_positive("range_var_m2", range_var_m2);
-    return ukf_.update(Eigen::Matrix<double, 1, 1>(range_m),
-                       Eigen::Matrix<double, 1, 1>(range_var_m2), RangeModel<D>{{}, observer_m});
-  }
+  double update_range(double range_m, double range_var_m2, const VecD& observer_m);
 
  private:
   UnscentedKalmanFilter<kN> ukf_;
   double q_jerk_;
   double dt_s_;
 };
+
+extern template class CaUkf<2>;
+extern template class CaUkf<3>;
 
 using CaUkf2 = CaUkf<2>;
 using CaUkf3 = CaUkf<3>;

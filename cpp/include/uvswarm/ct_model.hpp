@@ -159,6 +159,8 @@ struct PolarStateModel : LinearHooks {
 
 /// A polar coordinated-turn UKF (Model = CtrvModel or CtraModel): predict with the exact arc,
 /// update with position, state message or range + bearing; the heading is kept in (-pi, pi].
+/// The members are defined in ct_ukf_impl.hpp and instantiated once for CTRV and CTRA in
+/// cpp/src/ct_ukf.cpp (`extern template` below; README "Install time").
 template <class Model>
 class PolarTurnUkf {
  public:
@@ -170,52 +172,31 @@ class PolarTurnUkf {
   /// @param q_acc longitudinal noise density (CTRV: acceleration [m^2/s^3], CTRA: jerk
   ///   [m^2/s^5]), > 0; @param q_yaw turn-acceleration density [rad^2/s^3], > 0
   PolarTurnUkf(const VecN& x0, const MatN& P0, double q_acc, double q_yaw,
-               const SigmaPointParams& sp = {})
-      : ukf_(x0, P0, sp), q_acc_(q_acc), q_yaw_(q_yaw) {
-    check_positive("q_acc", q_acc);
-    check_positive("q_yaw", q_yaw);
-    wrap_heading();
-  }
+               const SigmaPointParams& sp = {});
   const VecN& x() const { return ukf_.x(); }
   const MatN& P() const { return ukf_.P(); }
   const UnscentedKalmanFilter<kN>& ukf() const { return ukf_; }
-  void set_state(const VecN& x, const MatN& P) {
-    ukf_.set_state(x, P);
-    wrap_heading();
-  }
+  void set_state(const VecN& x, const MatN& P);
   /// Process noise used by predict(dt): Q at the current mean's heading.
-  MatN Q(double dt_s) const { return Model::Q(ukf_.x(), dt_s, q_acc_, q_yaw_); }
+  MatN Q(double dt_s) const;
   /// Predict by dt_s >= 0 (0 is a no-op).
-  void predict(double dt_s) {
-    check_nonnegative("dt_s", dt_s);
-    if (dt_s == 0.0) return;
-    ukf_.predict([dt_s](const VecN& x) { return Model::fx(x, dt_s); }, Q(dt_s), Hooks{}, true);
-  }
-  double update_position(const Vec2& z, const Mat2& R) {
-    return after(ukf_.update(z, R, PositionModel<2>{}));
-  }
-  double update_state(const Eigen::Vector4d& z, const Eigen::Matrix4d& R) {
-    return after(ukf_.update(z, R, PolarStateModel{}));
-  }
-  double update_range_bearing(const Vec2& z, const Mat2& R, const Vec2& observer_m) {
-    check_all_finite("observer_m", observer_m);
-    return after(ukf_.update(z, R, RangeBearingModel<2>{observer_m}));
-  }
+  void predict(double dt_s);
+  double update_position(const Vec2& z, const Mat2& R);
+  double update_state(const Eigen::Vector4d& z, const Eigen::Matrix4d& R);
+  double update_range_bearing(const Vec2& z, const Mat2& R, const Vec2& observer_m);
 
  private:
   double after(double nis) {
     wrap_heading();
     return nis;
   }
-  void wrap_heading() {
-    if (std::abs(ukf_.x()(Model::kHeading)) <= kPi) return;
-    VecN x = ukf_.x();
-    x(Model::kHeading) = wrap_angle(x(Model::kHeading));
-    ukf_.set_state(x, ukf_.P());
-  }
+  void wrap_heading();
   UnscentedKalmanFilter<kN> ukf_;
   double q_acc_, q_yaw_;
 };
+
+extern template class PolarTurnUkf<CtrvModel>;
+extern template class PolarTurnUkf<CtraModel>;
 
 using CtrvUkf = PolarTurnUkf<CtrvModel>;
 using CtraUkf = PolarTurnUkf<CtraModel>;
