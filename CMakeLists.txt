@@ -42,6 +42,19 @@ target_link_libraries(uvswarm_core PUBLIC Eigen3::Eigen Boost::headers fcl uvswa
                       OpenSSL::Crypto)
 set_target_properties(uvswarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(uvswarm_core PRIVATE -Wall -Wextra -Wpedantic)
+# Unity build of the many small core units (each is mostly the parse of Eigen, FCL and the
+# project headers): batches of 8; the units that instantiate the filters stay alone so that
+# they compile in parallel (README "Install time"). -DCMAKE_UNITY_BUILD=OFF builds unit by unit.
+option(UVSWARM_UNITY "Unity build of the small core units" ON)
+if(UVSWARM_UNITY)
+  set_target_properties(uvswarm_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  set_source_files_properties(
+    ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/ca_ukf2.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/ca_ukf3.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/ctrv_ukf.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/ctra_ukf.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/imm.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/imm_tracker.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/track_manager.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/ca_linear.cpp
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 # `make sanitize` / `make tsan` (README, Development): every finding aborts the test (no recover).
 if(UVSWARM_SANITIZE)
   set(UVSWARM_SAN_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)

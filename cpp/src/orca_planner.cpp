@@ -19,7 +19,7 @@ using OSpec = ParamSpec<OrcaParams>;
         [](OrcaParams& p, double v) { p.FIELD = decltype(p.FIELD)(v); }           \
   }
 
-const std::vector<OSpec>& specs() {
+const std::vector<OSpec>& orca_specs() {
   static const std::vector<OSpec> s = {
       ORCA_PARAM("neighbor_dist_m", agent.neighbor_dist_m, 1e-3, 1e4, false,
                  "agents nearer than this enter ORCA [m]"),
@@ -84,10 +84,10 @@ void OrcaParams::validate() const {
 
 OrcaPlanner::OrcaPlanner(const OrcaParams& p) : p_(p) { p_.validate(); }
 
-std::vector<ParamInfo> OrcaPlanner::params() const { return describe_params(p_, specs()); }
+std::vector<ParamInfo> OrcaPlanner::params() const { return describe_params(p_, orca_specs()); }
 
 void OrcaPlanner::set_param(const std::string& name, double value) {
-  assign_param(p_, specs(), this->name(), name, value);
+  assign_param(p_, orca_specs(), this->name(), name, value);
 }
 
 PlanOutput OrcaPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {

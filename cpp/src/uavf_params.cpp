@@ -15,7 +15,7 @@ using Spec = ParamSpec<UavfParams>;
         [](UavfParams& p, double v) { p.FIELD = decltype(p.FIELD)(v); }             \
   }
 
-const std::vector<Spec>& specs() {
+const std::vector<Spec>& uavf_specs() {
   static const std::vector<Spec> s = {
       UAVF_PARAM("n_sectors", hist.n_sectors, 8, 720, true, "polar histogram sectors n"),
       UAVF_PARAM("C", hist.C, 1e-9, 1e6, false, "certainty constant C in m = C·zeta²"),
@@ -121,10 +121,10 @@ void UavfParams::validate() const {
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }
 
-std::vector<ParamInfo> UavfPlanner::params() const { return describe_params(p_, specs()); }
+std::vector<ParamInfo> UavfPlanner::params() const { return describe_params(p_, uavf_specs()); }
 
 void UavfPlanner::set_param(const std::string& name, double value) {
-  assign_param(p_, specs(), this->name(), name, value);
+  assign_param(p_, uavf_specs(), this->name(), name, value);
 }
 
 }  // namespace uvswarm

@@ -21,7 +21,7 @@ using SSpec = ParamSpec<VfhStarParams>;
         [](VfhStarParams& p, double v) { p.FIELD = decltype(p.FIELD)(v); }             \
   }
 
-const std::vector<SSpec>& specs() {
+const std::vector<SSpec>& vfh_star_specs() {
   static const std::vector<SSpec> s = [] {
     std::vector<SSpec> v;
     for (const auto& b : vfh_plus_param_specs()) {
@@ -191,10 +191,10 @@ void VfhStarParams::validate() const {
 
 VfhStarPlanner::VfhStarPlanner(const VfhStarParams& p) : p_(p) { p_.validate(); }
 
-std::vector<ParamInfo> VfhStarPlanner::params() const { return describe_params(p_, specs()); }
+std::vector<ParamInfo> VfhStarPlanner::params() const { return describe_params(p_, vfh_star_specs()); }
 
 void VfhStarPlanner::set_param(const std::string& name, double value) {
-  assign_param(p_, specs(), this->name(), name, value);
+  assign_param(p_, vfh_star_specs(), this->name(), name, value);
 }
 
 void VfhStarPlanner::setup(const SetupInput& in, PlannerMemory& mem) const {
