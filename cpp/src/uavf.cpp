@@ -10,6 +10,7 @@
 #include "uavf_commit.hpp"
 #include "uavf_scene.hpp"
 #include "uvswarm/check.hpp"
+#include "uvswarm/obstacle_reach.hpp"
 #include "uvswarm/sweep.hpp"
 
 namespace uvswarm {
@@ -93,6 +94,14 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   const int K = P.cand.n_steps();
   const int k_arr = arrival_sample(path.p_m.data(), K + 1, in.goal_m, P.goal_tolerance_m);
   if (k_arr <= K && e.t_all >= double(k_arr) * P.cand.rollout_dt_s) e.t_all = HUGE_VAL;
+  if (P.obstacle_reach && in.obstacles && !in.obstacles->empty()) {
+    // static obstacles: the look-ahead is a distance (v_pref·T), not a time (§5.13)
+    const double v_ref = preferred_speed((in.goal_m - in.self.p_m).norm(), P.v_cruise_mps,
+                                         P.goal_tolerance_m, in.limits);
+    e.t_all = std::min(e.t_all, reach_obstacle_contact(
+        path.p_m.data(), K + 1, c.direction_rad, c.v_mps, v_ref, P.cand.rollout_dt_s,
+        in.radius_m + P.hist.safety_margin_m, *in.obstacles, in.goal_m, P.goal_tolerance_m));
+  }
   const double T = P.cand.horizon_s;
   e.J = lb + P.live.w_ttc * (1.0 - std::min(e.t_all, T) / T) +
         P.live.w_side * wrong_side(P, in, sc, path, k_arr + 1);

@@ -50,6 +50,8 @@ const std::vector<Spec>& specs() {
       UAVF_PARAM("sweep_backend", sweep_backend, 0, 1, true, "0 analytic, 1 FCL"),
       UAVF_PARAM("obstacle_sample_m", obstacle_sample_m, 0.05, 100, false,
                  "polygon boundary sampling [m]"),
+      UAVF_PARAM("obstacle_reach", obstacle_reach, 0, 1, true,
+                 "1: soft obstacle conflicts over v_pref x horizon at any speed (docs 5.13)"),
       UAVF_PARAM("braking_check", brake.enabled, 0, 1, true,
                  "1: candidates must be braking-safe (docs 5.7)"),
       UAVF_PARAM("coop_msg_age_s", brake.coop_msg_age_s, 0, 10, false,
@@ -113,6 +115,8 @@ void UavfParams::validate() const {
   UVSWARM_CHECK(sweep_backend == 0 || sweep_backend == 1,
                 "sweep_backend = " << sweep_backend << " (allowed: 0 analytic, 1 FCL)");
   check_range("obstacle_sample_m", obstacle_sample_m, 0.05, 100.0);
+  UVSWARM_CHECK(obstacle_reach == 0 || obstacle_reach == 1,
+                "obstacle_reach = " << obstacle_reach << " (allowed: 0 or 1)");
   brake.validate();
   live.validate();
   commit.validate();

@@ -1,0 +1,48 @@
+"""Regression cases of UAVF liveness found in issue 9's second pass (each once a UAVF failure:
+a timeout without contact)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+from uvswarm import builtins
+from uvswarm.metrics import compute_metrics
+from uvswarm.scenario import DroneSpec, Scenario
+from uvswarm.simulate import simulate
+
+
+def _run(sc, seed=0, **kw):
+    return compute_metrics(simulate(sc, "uavf", seed=seed, record_prediction_errors=False, **kw))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_regression_formation_obstacle_field_arrives(seed):
+    """Was: 0-1 of 3 seeds arrived (drone 0 parked at rest 1.2 m in front of the 22 m wide
+    polygon across its goal line until t_max; no contact). The time-to-contact selection
+    (§5.8) judged static obstacles over the candidate's own 3 s roll-out, so slowing down moved
+    the contact beyond the horizon and resting was conflict-free. Fixed by the
+    speed-independent obstacle look-ahead (§5.13, obstacle_reach.hpp)."""
+    m = _run(builtins.get("formation_obstacle_field"), seed)
+    assert m.collisions == 0 and m.obstacle_collisions == 0
+    assert m.all_arrived
+
+
+@pytest.mark.parametrize("y0,heading", [(-19.23, 0.0), (-12.0, 0.3), (-27.0, -0.2)])
+def test_regression_drone_at_rest_facing_a_wall_goes_around(y0, heading):
+    """One drone at rest 1.2 m in front of a wall that lies across its goal line (the state in
+    which drone 0 of formation_obstacle_field froze): it must leave along the wall and arrive.
+    With obstacle_reach = 0 it stays there (the regression)."""
+    sc = builtins.get("formation_obstacle_field")
+    d = DroneSpec(0, (138.77, y0), (200.0, -12.5), heading_rad=heading)
+    one = dataclasses.replace(sc, drones=(d,), t_max_s=40.0)
+    m = _run(one)
+    assert m.obstacle_collisions == 0 and m.all_arrived
+
+
+def test_obstacle_reach_is_a_checked_parameter():
+    from uvswarm import _core
+    p = _core.make_planner("uavf")
+    assert p.get_param("obstacle_reach") == 1.0
+    with pytest.raises(ValueError, match="obstacle_reach"):
+        p.set_param("obstacle_reach", 2)
