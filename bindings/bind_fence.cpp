@@ -73,5 +73,7 @@ void bind_fence(py::module_& m) {
       .def_readwrite("a_mps2", &StateMessage::a_mps2)
       .def_readwrite("has_intent", &StateMessage::has_intent)
       .def_readwrite("heading_rad", &StateMessage::heading_rad)
-      .def_readwrite("intent", &StateMessage::intent);
+      .def_readwrite("intent", &StateMessage::intent)
+      .def_readwrite("leaving", &StateMessage::leaving,
+                     "last message: the sender arrived and leaves the airspace (docs 5.13)");
 }

@@ -46,3 +46,29 @@ def test_obstacle_reach_is_a_checked_parameter():
     assert p.get_param("obstacle_reach") == 1.0
     with pytest.raises(ValueError, match="obstacle_reach"):
         p.set_param("obstacle_reach", 2)
+
+
+def test_departure_notice_is_authenticated():
+    """The leaving flag is inside the MAC: a receiver cannot be told to forget a drone by a
+    message whose flag was flipped in transit or signed with another key."""
+    from uvswarm import _core
+    key = _core.derive_swarm_key(3)
+    v = _core.MessageVerifier(key, [1])
+    m = _core.StateMessage(sender_id=1, timestamp_s=2.0)
+    m.leaving = True
+    s = _core.sign_message(key, m, 5)
+    s.msg.leaving = False
+    assert v.verify(s) == "bad_mac"
+    s.msg.leaving = True
+    assert v.verify(s) == "ok"
+    assert v.verify(_core.sign_message(b"k" * 32, m, 6)) == "bad_mac"
+
+
+@pytest.mark.parametrize("faults", [{}, {"loss_prob": 0.2, "latency_s": 0.2}])
+def test_regression_no_phantom_of_arrived_drones(faults):
+    """Was: a drone that arrived left its track coasting in every neighbour's tracker for the
+    2 s track timeout (then stale, hard-checked over 8 s), so the drones arriving next to it fled
+    their goals in EmergencyStop with no real neighbour within 20 m (circle_swap_32 seed 0:
+    25.3 s). Arriving drones now send an authenticated departure notice (docs §5.13)."""
+    m = _run(builtins.get("circle_swap_16"), 1, **faults)
+    assert m.collisions == 0 and m.all_arrived

@@ -81,4 +81,19 @@ void Broadcaster::build(int k, double t_s, const std::vector<DroneState>& state,
   }
 }
 
+std::optional<SignedStateMessage> Broadcaster::departure(std::size_t i, int k, double t_s,
+                                                         const DroneState& s) const {
+  const DroneConfig& d = cfg_.drones[i];
+  if (!d.cooperative || fault_[i] == TransceiverFault::NoBroadcast ||
+      adversary_[i] != Adversary::None)
+    return std::nullopt;
+  StateMessage m;
+  m.sender_id = d.id;
+  m.timestamp_s = t_s;
+  m.p_m = s.p_m;
+  m.v_mps = s.velocity();
+  m.leaving = true;
+  return sign_message(key_, m, static_cast<std::uint64_t>(k) + 1);
+}
+
 }  // namespace uvswarm::detail

@@ -26,6 +26,11 @@ class Broadcaster {
   void build(int k, double t_s, const std::vector<DroneState>& state,
              const std::vector<Vec2>& accel_mps2, const std::vector<std::uint8_t>& active,
              const std::vector<Intent>& intent_now, const std::vector<std::uint8_t>& has_intent);
+  /// Drone i's departure notice at its arrival (step k, time t_s, final state s): its last
+  /// state message with leaving = true, honestly signed; nullopt when it never broadcasts
+  /// (non-cooperative, no_broadcast) or is an adversary (docs §5.13).
+  std::optional<SignedStateMessage> departure(std::size_t i, int k, double t_s,
+                                              const DroneState& s) const;
   /// Drone i's message this step (nullopt: it sends nothing).
   const std::optional<SignedStateMessage>& outgoing(std::size_t i) const { return out_[i]; }
   TransceiverFault fault(std::size_t i) const { return fault_[i]; }

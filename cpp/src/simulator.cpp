@@ -140,6 +140,7 @@ struct Simulator::Impl {
   std::vector<Vec2> accel_mps2;   ///< true acceleration: backward difference of velocity
   std::vector<Vec2> positions;    ///< snapshot positions for the grid
   std::vector<std::uint8_t> active;
+  std::vector<std::uint8_t> just_arrived;  ///< arrived in this step's phase 2 (departure notice)
   std::vector<Agent> agents;
   std::unordered_map<int, std::size_t> index_of;  ///< drone id -> config index
   std::vector<std::size_t> by_id;                 ///< config indices sorted by drone id
@@ -171,6 +172,7 @@ struct Simulator::Impl {
   void phase2(std::size_t i);
   void record_sample(bool with_decisions);
   void merge_events();
+  void announce_departures();
   bool finished() const {
     return k >= k_max || std::none_of(active.begin(), active.end(), [](auto f) { return f; });
   }
@@ -185,6 +187,7 @@ void Simulator::Impl::init() {
   accel_mps2.assign(n, Vec2::Zero());
   positions.resize(n);
   active.assign(n, 1);
+  just_arrived.assign(n, 0);
   agents.reserve(n);
   predictor = parse_predictor(cfg.predictor);
   // A message is at most latency old on arrival: the window and timeout must cover it.
@@ -291,6 +294,11 @@ void Simulator::Impl::deliver(Agent& a, double t_s) {
   while (!a.inbox.empty() && a.inbox.front().deliver_s <= t_s + eps) {
     const SignedStateMessage& m = a.inbox.front().msg;
     if (!cfg.faults.authenticate || a.verifier.verify(m) == AuthResult::Ok) {
+      if (m.msg.leaving) {  // departure notice (docs §5.13): the sender has left the airspace
+        a.tracks.forget(m.msg.sender_id);
+        a.inbox.pop_front();
+        continue;
+      }
       try {
         const std::size_t rejected_before = a.tracks.rejected_count();
         a.tracks.update_state_message(m.msg, t_s);
@@ -571,6 +579,7 @@ void Simulator::Impl::phase2(std::size_t i) {
   const double t_next = (k + 1) * cfg.dt_s;
   if (segment_distance(p0, next.p_m, cfg.drones[i].goal_m) <= cfg.goal_radius_m) {
     active[i] = 0;
+    just_arrived[i] = 1;
     rec.arrived_s[i] = t_next;
     a.events.push_back(SimEvent{t_next, cfg.drones[i].id, -1, EventKind::Arrived, t_next});
   }
@@ -594,6 +603,35 @@ void Simulator::Impl::record_sample(bool with_decisions) {
 }
 
 /// Moves every agent's step-local events and error rows into the record, in drone-id order.
+/// Departure notices (docs §5.13): a drone that arrived in this step lands and leaves the
+/// airspace; its last state message, flagged leaving, goes out over its links like any state
+/// message (same loss, drop-outs and latency), and a receiver forgets its track on delivery, so
+/// no phantom of it coasts for the track timeout in front of the drones arriving next to it.
+void Simulator::Impl::announce_departures() {
+  const double t_s = t();
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!just_arrived[j]) continue;
+    just_arrived[j] = 0;
+    const auto msg = broadcast.departure(j, k, t_s, state[j]);
+    if (!msg) continue;
+    const int id_j = cfg.drones[j].id;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i == j || !active[i]) continue;
+      Agent& a = agents[i];
+      const auto l = a.links.find(id_j);
+      const Zone zone = classify_zone((state[j].p_m - state[i].p_m).norm(), cfg.zones);
+      if (l == a.links.end() || !l->second.can_exchange(zone)) continue;
+      std::mt19937_64 g(stream_seed(cfg.seed, static_cast<std::uint64_t>(cfg.drones[i].id),
+                                    static_cast<std::uint64_t>(k) ^ 0xDE9A47ULL));
+      if (cfg.comms.loss_prob > 0.0 &&
+          std::uniform_real_distribution<double>(0.0, 1.0)(g) < cfg.comms.loss_prob)
+        continue;
+      if (link_dropped(cfg.seed, cfg.drones[i].id, id_j, t_s, cfg.faults)) continue;
+      a.inbox.push_back(PendingMessage{t_s + cfg.comms.latency_s, *msg});
+    }
+  }
+}
+
 void Simulator::Impl::merge_events() {
   for (std::size_t i : by_id) {
     Agent& a = agents[i];
@@ -643,6 +681,7 @@ void Simulator::step() {
   ++m.k;
   detail::PhaseTimer tr(prof, sp, detail::kRecording);
   m.merge_events();  // arrivals of this step
+  m.announce_departures();
   tr.stop();
   detail::PhaseTimer tc(prof, sp, detail::kContacts);
   m.contacts.check(m.t(), m.state, m.active, m.by_id, m.rec.events);

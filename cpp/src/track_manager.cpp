@@ -464,6 +464,8 @@ void TrackManager::drop_stale(double t_s) {
   }
 }
 
+void TrackManager::forget(int id) { Impl::erase_track(*this, id); }
+
 bool TrackManager::is_flagged(int id) const {
   const auto it = integrity_.find(id);
   return it != integrity_.end() && it->second.flagged;
