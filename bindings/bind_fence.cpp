@@ -75,5 +75,5 @@ void bind_fence(py::module_& m) {
       .def_readwrite("heading_rad", &StateMessage::heading_rad)
       .def_readwrite("intent", &StateMessage::intent)
       .def_readwrite("leaving", &StateMessage::leaving,
-                     "last message: the sender arrived and leaves the airspace (docs 5.13)");
+                     "last message: the sender arrived and leaves the airspace (docs 5.14)");
 }

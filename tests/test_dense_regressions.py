@@ -22,7 +22,7 @@ def test_regression_formation_obstacle_field_arrives(seed):
     polygon across its goal line until t_max; no contact). The time-to-contact selection
     (§5.8) judged static obstacles over the candidate's own 3 s roll-out, so slowing down moved
     the contact beyond the horizon and resting was conflict-free. Fixed by the
-    speed-independent obstacle look-ahead (§5.13, obstacle_reach.hpp)."""
+    speed-independent obstacle look-ahead (§5.14, obstacle_reach.hpp)."""
     m = _run(builtins.get("formation_obstacle_field"), seed)
     assert m.collisions == 0 and m.obstacle_collisions == 0
     assert m.all_arrived
@@ -69,6 +69,6 @@ def test_regression_no_phantom_of_arrived_drones(faults):
     """Was: a drone that arrived left its track coasting in every neighbour's tracker for the
     2 s track timeout (then stale, hard-checked over 8 s), so the drones arriving next to it fled
     their goals in EmergencyStop with no real neighbour within 20 m (circle_swap_32 seed 0:
-    25.3 s). Arriving drones now send an authenticated departure notice (docs §5.13)."""
+    25.3 s). Arriving drones now send an authenticated departure notice (docs §5.14)."""
     m = _run(builtins.get("circle_swap_16"), 1, **faults)
     assert m.collisions == 0 and m.all_arrived

@@ -28,7 +28,7 @@ class Broadcaster {
              const std::vector<Intent>& intent_now, const std::vector<std::uint8_t>& has_intent);
   /// Drone i's departure notice at its arrival (step k, time t_s, final state s): its last
   /// state message with leaving = true, honestly signed; nullopt when it never broadcasts
-  /// (non-cooperative, no_broadcast) or is an adversary (docs §5.13).
+  /// (non-cooperative, no_broadcast) or is an adversary (docs §5.14).
   std::optional<SignedStateMessage> departure(std::size_t i, int k, double t_s,
                                               const DroneState& s) const;
   /// Drone i's message this step (nullopt: it sends nothing).

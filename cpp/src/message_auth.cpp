@@ -36,7 +36,7 @@ std::array<std::uint8_t, kPayloadBytes> canonical_payload(const StateMessage& ms
                                                          std::uint64_t seq) {
   std::array<std::uint8_t, kPayloadBytes> b{};
   b[0] = msg.has_intent ? 2 : 1;  // version (2: the intent extension follows)
-  if (msg.leaving) b[0] |= 0x80;   // departure notice (docs §5.13), authenticated like the rest
+  if (msg.leaving) b[0] |= 0x80;   // departure notice (docs §5.14), authenticated like the rest
   const auto id = static_cast<std::uint32_t>(msg.sender_id);
   for (int i = 0; i < 4; ++i) b[1 + i] = static_cast<std::uint8_t>(id >> (8 * i));
   put_u64(&b[5], seq);

@@ -294,7 +294,7 @@ void Simulator::Impl::deliver(Agent& a, double t_s) {
   while (!a.inbox.empty() && a.inbox.front().deliver_s <= t_s + eps) {
     const SignedStateMessage& m = a.inbox.front().msg;
     if (!cfg.faults.authenticate || a.verifier.verify(m) == AuthResult::Ok) {
-      if (m.msg.leaving) {  // departure notice (docs §5.13): the sender has left the airspace
+      if (m.msg.leaving) {  // departure notice (docs §5.14): the sender has left the airspace
         a.tracks.forget(m.msg.sender_id);
         a.inbox.pop_front();
         continue;
@@ -603,7 +603,7 @@ void Simulator::Impl::record_sample(bool with_decisions) {
 }
 
 /// Moves every agent's step-local events and error rows into the record, in drone-id order.
-/// Departure notices (docs §5.13): a drone that arrived in this step lands and leaves the
+/// Departure notices (docs §5.14): a drone that arrived in this step lands and leaves the
 /// airspace; its last state message, flagged leaving, goes out over its links like any state
 /// message (same loss, drop-outs and latency), and a receiver forgets its track on delivery, so
 /// no phantom of it coasts for the track timeout in front of the drones arriving next to it.

@@ -95,7 +95,7 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   const int k_arr = arrival_sample(path.p_m.data(), K + 1, in.goal_m, P.goal_tolerance_m);
   if (k_arr <= K && e.t_all >= double(k_arr) * P.cand.rollout_dt_s) e.t_all = HUGE_VAL;
   if (P.obstacle_reach && in.obstacles && !in.obstacles->empty()) {
-    // static obstacles: the look-ahead is a distance (v_pref·T), not a time (§5.13)
+    // static obstacles: the look-ahead is a distance (v_pref·T), not a time (§5.14)
     const double v_ref = preferred_speed((in.goal_m - in.self.p_m).norm(), P.v_cruise_mps,
                                          P.goal_tolerance_m, in.limits);
     e.t_all = std::min(e.t_all, reach_obstacle_contact(

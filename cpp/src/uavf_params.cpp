@@ -51,7 +51,7 @@ const std::vector<Spec>& specs() {
       UAVF_PARAM("obstacle_sample_m", obstacle_sample_m, 0.05, 100, false,
                  "polygon boundary sampling [m]"),
       UAVF_PARAM("obstacle_reach", obstacle_reach, 0, 1, true,
-                 "1: soft obstacle conflicts over v_pref x horizon at any speed (docs 5.13)"),
+                 "1: soft obstacle conflicts over v_pref x horizon at any speed (docs 5.14)"),
       UAVF_PARAM("braking_check", brake.enabled, 0, 1, true,
                  "1: candidates must be braking-safe (docs 5.7)"),
       UAVF_PARAM("coop_msg_age_s", brake.coop_msg_age_s, 0, 10, false,

@@ -1,5 +1,5 @@
 /// @file test_obstacle_reach.cpp
-/// @brief Speed-independent obstacle look-ahead (obstacle_reach.hpp, docs §5.13): arc-length
+/// @brief Speed-independent obstacle look-ahead (obstacle_reach.hpp, docs §5.14): arc-length
 /// resampling against closed forms and a brute-force polyline walk, and the soft conflict time
 /// of slow candidates in front of a wall (the formation_obstacle_field regression).
 #include <cmath>

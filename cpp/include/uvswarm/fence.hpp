@@ -98,8 +98,8 @@ struct StateMessage {
   bool has_intent = false;   ///< the fields below are set
   double heading_rad = 0.0;  ///< sender's heading at timestamp_s [rad]
   Intent intent;             ///< the primitive the sender flies
-  /// The sender has arrived and leaves the airspace: its last message (departure.hpp; the
-  /// receiver forgets its track). Covered by the MAC (version byte, message_auth.cpp).
+  /// The sender has arrived and leaves the airspace: its last message; the receiver forgets
+  /// its track (docs/algorithm.md §5.14). Covered by the MAC (version byte, message_auth.cpp).
   bool leaving = false;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file obstacle_reach.hpp
-/// @brief Speed-independent look-ahead against static obstacles (docs/algorithm.md §5.13).
+/// @brief Speed-independent look-ahead against static obstacles (docs/algorithm.md §5.14).
 ///
 /// A horizon roll-out flown at speed v covers v·T: against a *static* obstacle the time to
 /// contact of a slow candidate grows as 1/v, so with v_min = 0 "slow down until the contact

@@ -106,7 +106,7 @@ class TrackManager {
   void update_state_message(const StateMessage& msg, double receiver_t_s);
   /// Drops tracks whose last update is older than timeout_s at time t.
   void drop_stale(double t_s);
-  /// Forgets neighbour id's track (its authenticated departure notice, docs §5.13).
+  /// Forgets neighbour id's track (its authenticated departure notice, docs §5.14).
   void forget(int id);
   bool has(int id) const;
   std::vector<int> ids() const;

@@ -37,7 +37,7 @@ struct UavfParams {
   double obstacle_sample_m = 1.0;  ///< polygon boundary sampling for the histogram [m], [0.05, 100]
   int obstacle_reach = 1;          ///< 1: soft obstacle conflicts over the distance v_pref·T
                                    ///< whatever the candidate's speed (obstacle_reach.hpp,
-                                   ///< docs §5.13); 0: over its own roll-out, [0, 1]
+                                   ///< docs §5.14); 0: over its own roll-out, [0, 1]
   BrakingParams brake;             ///< braking safety (braking.hpp, docs §5.7)
   LivenessParams live;             ///< time-to-contact cost, passing side, stuck recovery (§5.8)
   CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
