@@ -1,6 +1,8 @@
 """Prediction benchmark: horizon error of every neighbour predictor (ca, ct, imm, intent) at
 1, 2 and 3 s on Scenario 1, Scenario 2, a 16-drone circle swap and a 12-drone random field
-(default noise, loss and latency), the planner outcomes of the same runs, and the filter cost
+(default noise, loss and latency), the oracle floors on the same rows (perfect-knowledge
+extrapolation and perfect intent, docs/algorithm.md §4.8), the planner outcomes of the same
+runs, and the filter cost
 per predict+update of every model (C++ vs filterpy, ratio in one run). Writes JSON (default
 bench/results/prediction.json).
 
@@ -25,6 +27,7 @@ import uvswarm
 from uvswarm import builtins
 from uvswarm import _core as core
 from uvswarm.metrics import compute_metrics
+from uvswarm.prediction_floors import FLOORS, floor_rows
 from uvswarm.prediction_report import rows_within
 from uvswarm.scenario import DroneSpec, Scenario
 from uvswarm.simulate import PREDICTORS, simulate
@@ -79,14 +82,26 @@ def near_stats(r, rows: np.ndarray, radius_m: float | None = None) -> np.ndarray
     return rows_within(r, rows, r.scenario.fence.R2_m if radius_m is None else radius_m, DT)
 
 
+def floor_parts(r, sc: Scenario) -> dict[str, dict[str, np.ndarray]]:
+    """{floor: {"all", "R3", "R2": rows}}: the oracle floors of docs §4.8 on the run's rows."""
+    fr = floor_rows(r, r.pred_err_horizon)
+    return {f: {"all": x, "R3": near_stats(r, x, sc.fence.R3_m), "R2": near_stats(r, x)}
+            for f, x in fr.items()}
+
+
+def _cat(parts: list[np.ndarray]) -> np.ndarray:
+    parts = [x for x in parts if len(x)]
+    return np.concatenate(parts) if parts else np.zeros((0, 5))
+
+
 def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int,
               planner_params: dict | None = None, predictors: tuple[str, ...] = PREDICTORS,
-              sim_options: dict | None = None) -> list[dict[str, Any]]:
+              sim_options: dict | None = None, floors: bool = True) -> list[dict[str, Any]]:
     cells = []
     for name, sc in scs.items():
         for planner in planners:
             for pred in predictors:
-                rows, near, near3, outs = [], [], [], []
+                rows, near, near3, outs, fl = [], [], [], [], []
                 t0 = time.perf_counter()
                 for seed in range(seeds):
                     kw = {"planner_params": planner_params} if planner_params and \
@@ -96,6 +111,8 @@ def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int,
                     rows.append(r.pred_err_horizon)
                     near.append(near_stats(r, r.pred_err_horizon))
                     near3.append(near_stats(r, r.pred_err_horizon, sc.fence.R3_m))
+                    if floors:
+                        fl.append(floor_parts(r, sc))
                     m = compute_metrics(r)
                     outs.append({"success": bool(m.success), "path_m": m.total_path_length_m,
                                  "makespan_s": m.makespan_s, "min_gap_m": m.min_gap_m,
@@ -114,6 +131,9 @@ def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int,
                         "min_gap_m": float(np.min([o["min_gap_m"] for o in outs])),
                         "collisions": int(sum(o["collisions"] for o in outs)),
                         "wall_s": time.perf_counter() - t0}
+                if floors:
+                    cell["floors"] = {f: {ps: horizon_stats(_cat([x[f][ps] for x in fl]))
+                                          for ps in ("all", "R3", "R2")} for f in FLOORS}
                 e3 = cell["horizon_error"]["3s"]["mean_m"]
                 n3 = cell["horizon_error_within_R2"]["3s"]["mean_m"]
                 r3 = cell["horizon_error_within_R3"]["3s"]["mean_m"]
@@ -122,8 +142,17 @@ def run_cells(scs: dict[str, Scenario], planners: list[str], seeds: int,
                       f"{r3 if r3 is None else round(r3, 2)}, R2 "
                       f"{n3 if n3 is None else round(n3, 2)} m)  success {cell['success_rate']:.2f}"
                       f"  gap {cell['min_gap_m']:.2f}  ({cell['wall_s']:.1f} s)", flush=True)
+                if floors:
+                    print("    floors 3 s mean R3 / R2: " + ", ".join(
+                        f"{f} {_fmt(cell['floors'][f]['R3'])} / {_fmt(cell['floors'][f]['R2'])}"
+                        for f in FLOORS), flush=True)
                 cells.append(cell)
     return cells
+
+
+def _fmt(st: dict) -> str:
+    x = st["3s"]["mean_m"]
+    return "–" if x is None else f"{x:.2f}"
 
 
 # ---- filter cost ---------------------------------------------------------------------------
@@ -212,6 +241,7 @@ def main() -> int:
     ap.add_argument("--scenarios", default="")
     ap.add_argument("--planner-params", default="", help='JSON of UAVF parameters')
     ap.add_argument("--no-filter-cost", action="store_true", help="skip the filter timing")
+    ap.add_argument("--no-floors", action="store_true", help="skip the oracle floors (docs 4.8)")
     ap.add_argument("--tag", default="", help="suffix of the JSON file name")
     ap.add_argument("--predictors", default=",".join(PREDICTORS))
     ap.add_argument("--sim-options", default="",
@@ -226,7 +256,7 @@ def main() -> int:
     pp = json.loads(a.planner_params) if a.planner_params else None
     so = json.loads(a.sim_options) if a.sim_options else None
     preds = tuple(p for p in a.predictors.split(",") if p)
-    cells = run_cells(scs, planners, seeds, pp, preds, so)
+    cells = run_cells(scs, planners, seeds, pp, preds, so, floors=not a.no_floors)
     costs = None if a.no_filter_cost else filter_costs(a.quick)
     out = {"bench": "prediction", "version": getattr(uvswarm, "__version__", "dev"),
            "machine": platform.machine(), "python": platform.python_version(),
@@ -237,6 +267,9 @@ def main() -> int:
            "uavf_planner_params": pp or {}, "sim_options": so or {}, "load_1min": os.getloadavg()[0],
            "pairs": "horizon_error: all observer-neighbour pairs; _within_R3 / _within_R2: pairs "
            "within R3 / R2 (true distance) when the prediction was made (docs 4.7)",
+           "floors": "perfect-knowledge extrapolation of the true state (ca, ca_decay, ctrv, "
+           "ctra, ctra_decay; best = per-row minimum) and the perfect intent (the intent flown "
+           "from the prediction time, no loss, no latency), same rows and pair sets (docs 4.8)",
            "cells": cells, "filter_cost": costs, "wall_s": time.perf_counter() - t0}
     path = Path(a.out)
     path.mkdir(parents=True, exist_ok=True)

@@ -58,7 +58,8 @@ void bind_fence(py::module_& m) {
   py::class_<Intent> in(m, "Intent",
                         "Announced plan: turn rate omega for turn_s from t_s, then straight; speed "
                         "v in the period from t_v_s, then towards v_target by accel*dt per period "
-                        "(accel 0: v held).");
+                        "(accel 0: v held); a ramped turn (turn_accel > 0) moves the turn rate "
+                        "from omega0 towards omega and back to 0 by turn_accel*dt per period.");
   uvswarm_py::def_kwargs_init(in);
   in.def_readwrite("t_s", &Intent::t_s)
       .def_readwrite("v_mps", &Intent::v_mps)
@@ -67,7 +68,10 @@ void bind_fence(py::module_& m) {
       .def_readwrite("t_v_s", &Intent::t_v_s)
       .def_readwrite("v_target_mps", &Intent::v_target_mps)
       .def_readwrite("accel_mps2", &Intent::accel_mps2)
+      .def_readwrite("omega0_radps", &Intent::omega0_radps)
+      .def_readwrite("turn_accel_radps2", &Intent::turn_accel_radps2)
       .def("speed_at_period", &Intent::speed_at_period, py::arg("j"), py::arg("dt_s"))
+      .def("omega_at_period", &Intent::omega_at_period, py::arg("k"), py::arg("dt_s"))
       .def("validate", &Intent::validate);
   py::class_<StateMessage> sm(m, "StateMessage", "Timestamped motion state broadcast over lambda2.");
   uvswarm_py::def_kwargs_init(sm);

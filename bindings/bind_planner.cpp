@@ -142,6 +142,11 @@ void bind_data(py::module_& m) {
       .def_property_readonly("commit_omega_radps",
                              [](const PlannerMemory& s) { return s.commit.omega_radps; })
       .def_property_readonly("commit_turn_s", [](const PlannerMemory& s) { return s.commit.turn_s; })
+      .def_property_readonly("commit_omega0_radps",
+                             [](const PlannerMemory& s) { return s.commit.omega0_radps; })
+      .def_property_readonly("commit_d_omega_step",
+                             [](const PlannerMemory& s) { return s.commit.d_omega_step; },
+                             "turn-rate change per decision of the committed ramp [rad/s]")
       .def("copy", [](const PlannerMemory& s) { return PlannerMemory(s); });
 }
 

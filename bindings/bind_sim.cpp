@@ -298,6 +298,12 @@ py::dict to_dict(const SimResult& r) {
     for (int c = 0; c < 5; ++c) ph.mutable_at(k, c) = row[c];
   }
   out["pred_err_horizon"] = ph;
+  if (!r.intent_log.empty()) {
+    const auto T = static_cast<py::ssize_t>(r.n_samples), N = static_cast<py::ssize_t>(r.n_drones);
+    py::array_t<double> il({T, N, py::ssize_t(10)});
+    std::copy(r.intent_log.begin(), r.intent_log.end(), il.mutable_data());
+    out["intent_log"] = il;
+  }
   if (r.predictions.every_steps > 0) out["predictions"] = predictions_dict(r.predictions);
   out["wall_time_s"] = r.wall_time_s;
   py::dict counters;
@@ -336,6 +342,7 @@ void bind_sim(py::module_& m) {
       "Runs one simulation (GIL released) and returns a dict of numpy arrays: ids, radius_m, "
       "goal_m, t_s, p_m (T,N,2), heading_rad, v_mps, omega_radps, threat, status, plan_time_us, "
       "active (T,N), arrived_s (N), event_* (E), pred_err (K,6), pred_err_horizon (K2,5), "
+      "intent_log (T,N,10) with pred_err_horizons_s (the intents flown from each t), "
       "wall_time_s, t_end_s, all_arrived; with record_predictions_every > 0 also "
       "predictions: a dict (every_steps, offset_s (S), t_s, observer, target (R), "
       "mean_m (R,S,2), cov_m2 (R,S,2,2), truncated_at_s).");

@@ -71,6 +71,44 @@ def test_free_flight_plan_is_continued_with_its_original_start_time_and_flown_ex
     assert np.max(np.linalg.norm(np.asarray(tr.mean_m) - flown, axis=1)) < 1e-9
 
 
+def test_smooth_ramped_plan_is_announced_with_its_ramp_and_flown_exactly():
+    """The smooth set (§5.13) ramps its turns: the committed primitive's ramp (omega0 and the
+    turn acceleration d_omega_step / dt) announced in the intent (docs §4.8) predicts the flown
+    path exactly while the plan is continued; the same turn announced as a step (the previous
+    format) does not."""
+    mem = core.PlannerMemory()
+    pl = _planner(2)
+    s, states, outs, ramp0 = _start(), [], [], None
+    for k in range(30):
+        out = pl.plan(_pin(k * DT, s), mem)
+        states.append(s)
+        outs.append(out)
+        if k == 0:
+            ramp0 = (mem.commit_omega_radps, mem.commit_turn_s, mem.commit_omega0_radps,
+                     mem.commit_d_omega_step)
+        nxt = core.arc_step(s, out.v_cmd_mps, out.omega_cmd_radps, DT)
+        s = core.DroneState(p_m=nxt.p_m, heading_rad=nxt.heading_rad, v_mps=out.v_cmd_mps,
+                            omega_radps=out.omega_cmd_radps)
+    states.append(s)
+    w, turn, w0, d_omega = ramp0
+    assert not outs[0].diag.continued and abs(w) > 0.1 and 0.0 < d_omega < 1.0
+    run = next((i for i, o in enumerate(outs[1:]) if not o.diag.continued), len(outs) - 1)
+    assert run >= 3  # the plan is continued for a while (then re-timed by a fresh candidate)
+    speeds = [o.v_cmd_mps for o in outs[:run + 1]]
+    assert np.ptp(speeds) == 0.0, speeds  # the speed is held at cruise here
+    n = run + 2  # states 0 .. run + 1: every period flown on the first plan
+    ramp = core.Intent(t_s=0.0, v_mps=speeds[0], omega_radps=w, turn_s=turn, omega0_radps=w0,
+                       turn_accel_radps2=d_omega / DT)
+    tr = core.predict_along_intent(states[0].p_m, states[0].heading_rad, 0.0, ramp, 0.0,
+                                   (n - 1) * DT, DT)
+    flown = np.array([x.p_m for x in states[:n]])
+    assert np.max(np.linalg.norm(np.asarray(tr.mean_m) - flown, axis=1)) < 1e-9
+    step = core.Intent(t_s=0.0, v_mps=speeds[0], omega_radps=w, turn_s=turn)
+    ts = core.predict_along_intent(states[0].p_m, states[0].heading_rad, 0.0, step, 0.0,
+                                   (n - 1) * DT, DT)
+    assert np.max(np.linalg.norm(np.asarray(ts.mean_m) - flown, axis=1)) > 0.1
+
+
 def test_commit_zero_decides_afresh_every_period():
     mem = core.PlannerMemory()
     _, outs = _fly(_planner(0), 15, mem)

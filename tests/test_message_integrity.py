@@ -166,21 +166,35 @@ def test_payload_and_hmac_match_python_oracle() -> None:
         uvswarm.compute_mac(b"short", m, 1)
 
 
-def test_intent_extension_with_speed_plan_matches_python_oracle() -> None:
-    """Version 3: the 69-byte payload + 8 float64 intent fields (heading, t_s, v, omega,
-    turn_s, t_v_s, v_target, accel) under the tag; every field is covered by it."""
+def test_intent_extension_with_speed_plan_and_ramp_matches_python_oracle() -> None:
+    """Version 4: the 69-byte payload + 10 float64 intent fields (heading, t_s, v, omega,
+    turn_s, t_v_s, v_target, accel, omega0, turn_accel) under the tag; every field is covered
+    by it, and a message tagged over the retired version-3 layout (no ramp) is rejected as a
+    bad tag, never read as version 4."""
     key = bytes(range(32))
     m = msg(7, 12.3, [1.5, -2.25], [0.5, 3.0])
     m.has_intent, m.heading_rad = True, 0.25
     m.intent = uvswarm.Intent(t_s=12.0, v_mps=4.0, omega_radps=-0.5, turn_s=0.3, t_v_s=12.2,
-                              v_target_mps=8.0, accel_mps2=6.0)
-    base = struct.pack("<BiQ7d", 3, m.sender_id, 42, m.timestamp_s, *m.p_m, *m.v_mps, *m.a_mps2)
-    ext = struct.pack("<8d", 0.25, 12.0, 4.0, -0.5, 0.3, 12.2, 8.0, 6.0)
+                              v_target_mps=8.0, accel_mps2=6.0, omega0_radps=0.1,
+                              turn_accel_radps2=3.75)
+    base = struct.pack("<BiQ7d", 4, m.sender_id, 42, m.timestamp_s, *m.p_m, *m.v_mps, *m.a_mps2)
+    ext = struct.pack("<10d", 0.25, 12.0, 4.0, -0.5, 0.3, 12.2, 8.0, 6.0, 0.1, 3.75)
     assert uvswarm.canonical_payload(m, 42) == base
     tag = uvswarm.compute_mac(key, m, 42)
     assert tag == hmac.new(key, base + ext, hashlib.sha256).digest()
-    m.intent.accel_mps2 = 5.0  # the speed plan is authenticated
-    assert uvswarm.compute_mac(key, m, 42) != tag
+    for field, value in (("accel_mps2", 5.0), ("turn_accel_radps2", 3.0), ("omega0_radps", 0.0)):
+        changed = uvswarm.StateMessage(sender_id=7, timestamp_s=12.3, p_m=m.p_m, v_mps=m.v_mps,
+                                       a_mps2=m.a_mps2, has_intent=True, heading_rad=0.25,
+                                       intent=m.intent)
+        it = changed.intent
+        setattr(it, field, value)
+        changed.intent = it
+        assert uvswarm.compute_mac(key, changed, 42) != tag, field  # authenticated
+    v3 = struct.pack("<BiQ7d", 3, m.sender_id, 42, m.timestamp_s, *m.p_m, *m.v_mps, *m.a_mps2)
+    old = hmac.new(key, v3 + ext[:64], hashlib.sha256).digest()
+    ver = uvswarm.MessageVerifier(key, [7])
+    assert ver.verify(uvswarm.SignedStateMessage(m, 42, old)) == "bad_mac"
+    assert ver.verify(uvswarm.SignedStateMessage(m, 42, tag)) == "ok"
 
 
 def test_verifier_rejects_bad_mac_unknown_sender_reused_seq() -> None:

@@ -70,6 +70,41 @@ def test_intent_speed_plan_exact_for_a_sender_flying_it(v0, v_target, accel, w, 
     assert worst < 1e-9
 
 
+@pytest.mark.parametrize("w0,w,turn,alpha,v0,v_target,accel", [
+    (0.0, 1.44, 0.5, 3.75, 8.0, 8.0, 0.0), (-0.6, 0.64, 0.3, 1.0, 6.0, 8.0, 6.0),
+    (0.9, 0.0, 0.0, 3.75, 8.0, 0.0, 6.0), (0.2, -2.0, 1.2, 12.0, 3.0, 3.0, 0.0)])
+def test_intent_ramped_turn_exact_for_a_sender_flying_it(w0, w, turn, alpha, v0, v_target, accel):
+    """A sender that ramps its turn rate (UAVF's smooth set, docs §4.8): from w0 towards w by at
+    most alpha*dt per period for turn seconds, then back to 0 as fast — its own loop here,
+    not Intent.omega_at_period — with a speed plan. Predicted from each later message (with
+    latency): exact to 1e-9 m; the same turn announced as a step is not."""
+    dt, t0 = 0.1, 0.4
+    it = core.Intent(t_s=t0, v_mps=v0, omega_radps=w, turn_s=turn, t_v_s=t0,
+                     v_target_mps=v_target, accel_mps2=accel, omega0_radps=w0,
+                     turn_accel_radps2=alpha)
+    s = core.DroneState(p_m=np.array([-2.0, 5.0]), heading_rad=-2.1, v_mps=v0)
+    states, v, om = [s], v0, w0
+    for j in range(70):
+        if j > 0:
+            v = min(v_target, v + accel * dt) if v_target >= v else max(v_target, v - accel * dt)
+        target = w if j < round(turn / dt) else 0.0
+        om += float(np.clip(target - om, -alpha * dt, alpha * dt))
+        s = core.arc_step(s, v, om, dt)
+        states.append(s)
+    worst = 0.0
+    for m in range(0, 8):
+        for lag in range(3):
+            tr = core.predict_along_intent(states[m].p_m, states[m].heading_rad, t0 + m * dt, it,
+                                           t0 + (m + lag) * dt, 3.0, dt)
+            flown = np.array([x.p_m for x in states[m + lag:m + lag + len(tr.mean_m)]])
+            worst = max(worst, float(np.max(np.linalg.norm(np.asarray(tr.mean_m) - flown, axis=1))))
+    assert worst < 1e-9
+    step = core.Intent(t_s=t0, v_mps=v0, omega_radps=w, turn_s=turn, t_v_s=t0,
+                       v_target_mps=v_target, accel_mps2=accel)
+    tr = core.predict_along_intent(states[0].p_m, states[0].heading_rad, t0, step, t0, 3.0, dt)
+    assert np.linalg.norm(np.asarray(tr.mean_m)[-1] - states[30].p_m) > 0.1
+
+
 def test_intent_falls_back_to_track_without_messages():
     """Total message loss: no intent ever arrives, so "intent" == the IMM track prediction."""
     a = simulate(parallel_lanes(), predictor="intent", loss_prob=1.0, pred_err_horizons_s=[2.0])
@@ -181,7 +216,10 @@ def test_bad_predictor_and_intent_raise_value_error_naming_the_field():
                       ("intent.v_target_mps", core.Intent(v_target_mps=-1.0)),
                       ("intent.accel_mps2", core.Intent(accel_mps2=-2.0)),
                       ("intent.accel_mps2", core.Intent(accel_mps2=float("nan"))),
-                      ("intent.t_v_s", core.Intent(t_v_s=float("inf")))):
+                      ("intent.t_v_s", core.Intent(t_v_s=float("inf"))),
+                      ("intent.turn_accel_radps2", core.Intent(turn_accel_radps2=float("nan"))),
+                      ("intent.turn_accel_radps2", core.Intent(turn_accel_radps2=-1.0)),
+                      ("intent.omega0_radps", core.Intent(omega0_radps=float("nan")))):
         msg = core.StateMessage(sender_id=2, timestamp_s=0.0, has_intent=True, intent=it)
         with pytest.raises(ValueError, match=field.replace(".", r"\.")):
             tm.update_state_message(msg)

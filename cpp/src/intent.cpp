@@ -20,6 +20,25 @@ void Intent::validate() const {
   check_finite("intent.v_target_mps", v_target_mps);
   check_nonnegative("intent.v_target_mps", v_target_mps);
   check_range("intent.accel_mps2", accel_mps2, 0.0, 1e3);
+  check_finite("intent.omega0_radps", omega0_radps);
+  check_range("intent.turn_accel_radps2", turn_accel_radps2, 0.0, 1e6);
+}
+
+long Intent::turn_periods(double dt_s) const {
+  return long(std::ceil(turn_s / dt_s - 1e-9));
+}
+
+double Intent::omega_at_period(long k, double dt_s) const {
+  if (!ramped()) return k >= 0 && double(k) * dt_s < turn_s - 1e-9 * dt_s ? omega_radps : 0.0;
+  if (k < 0) return omega0_radps;
+  const auto move = [](double from, double to, double by) {
+    return from + std::clamp(to - from, -by, by);
+  };
+  const double d = turn_accel_radps2 * dt_s;
+  const long nt = turn_periods(dt_s);
+  if (k < nt) return move(omega0_radps, omega_radps, double(k + 1) * d);
+  const double w_end = nt > 0 ? move(omega0_radps, omega_radps, double(nt) * d) : omega0_radps;
+  return move(w_end, 0.0, double(k - nt + 1) * d);
 }
 
 double Intent::speed_at_period(long j, double dt_s) const {
@@ -45,10 +64,15 @@ double turn_duration_s(double direction_rad, double heading_rad, double omega_ra
 
 Intent sender_intent(const CommittedPrimitive& c, double t_now_s, double v_mps,
                      double omega_radps, double fresh_turn_s, double plan_v_target_mps,
-                     double plan_accel_mps2, double v_cap_mps, const KinematicLimits& lim) {
-  Intent it = c.valid && std::abs(v_mps - c.v_mps) <= 1e-9 * std::max(1.0, v_mps)
-                  ? Intent{c.t_s, v_mps, c.omega_radps, c.turn_s}
-                  : Intent{t_now_s, v_mps, omega_radps, fresh_turn_s};
+                     double plan_accel_mps2, double v_cap_mps, const KinematicLimits& lim,
+                     double dt_s) {
+  const bool committed = c.valid && std::abs(v_mps - c.v_mps) <= 1e-9 * std::max(1.0, v_mps);
+  Intent it = committed ? Intent{c.t_s, v_mps, c.omega_radps, c.turn_s}
+                        : Intent{t_now_s, v_mps, omega_radps, fresh_turn_s};
+  if (committed && c.d_omega_step > 0.0 && dt_s > 0.0) {  // the ramp it flies (§5.13)
+    it.omega0_radps = c.omega0_radps;
+    it.turn_accel_radps2 = std::min(c.d_omega_step / dt_s, 1e6);
+  }
   it.t_v_s = t_now_s;
   it.v_target_mps = v_mps;
   if (std::isfinite(plan_v_target_mps) && plan_accel_mps2 > 0.0) {
@@ -61,11 +85,14 @@ Intent sender_intent(const CommittedPrimitive& c, double t_now_s, double v_mps,
 
 namespace {
 /// Advances s over [ta, ta + h] (within one control period of dt) along the primitive (turn
-/// while t < t_turn_end) at the speed plan's speed of the period containing ta.
+/// while t < t_turn_end, or the ramp's turn rate of the period containing ta) at the speed
+/// plan's speed of the period containing ta.
 DroneState advance(DroneState s, double ta, double h, const Intent& it, double t_turn_end,
                    double dt) {
   if (h <= 0.0) return s;
   const double v = it.speed_at_period(long(std::floor((ta - it.t_v_s) / dt + 1e-6)), dt);
+  if (it.ramped())
+    return arc_step(s, v, it.omega_at_period(long(std::floor((ta - it.t_s) / dt + 1e-6)), dt), h);
   const double turn = std::clamp(t_turn_end - ta, 0.0, h);
   // a split within 1e-9 of a step end is rounding of the step grid, not a real split
   if (turn >= h - 1e-9 * std::max(1.0, h)) return arc_step(s, v, it.omega_radps, h);

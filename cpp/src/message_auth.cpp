@@ -35,7 +35,7 @@ void check_key(const SwarmKey& key) {
 std::array<std::uint8_t, kPayloadBytes> canonical_payload(const StateMessage& msg,
                                                          std::uint64_t seq) {
   std::array<std::uint8_t, kPayloadBytes> b{};
-  b[0] = msg.has_intent ? 3 : 1;  // version (3: the intent extension with speed plan follows)
+  b[0] = msg.has_intent ? 4 : 1;  // version (4: the intent extension with speed plan and ramp)
   if (msg.leaving) b[0] |= 0x80;   // departure notice (docs §5.14), authenticated like the rest
   const auto id = static_cast<std::uint32_t>(msg.sender_id);
   for (int i = 0; i < 4; ++i) b[1 + i] = static_cast<std::uint8_t>(id >> (8 * i));
@@ -50,10 +50,11 @@ std::vector<std::uint8_t> intent_extension(const StateMessage& msg) {
   if (!msg.has_intent) return {};
   std::vector<std::uint8_t> b(kIntentBytes);
   const Intent& it = msg.intent;
-  const double f[8] = {msg.heading_rad, it.t_s,   it.v_mps,        it.omega_radps,
-                       it.turn_s,       it.t_v_s, it.v_target_mps, it.accel_mps2};
+  const double f[10] = {msg.heading_rad, it.t_s,   it.v_mps,        it.omega_radps,
+                        it.turn_s,       it.t_v_s, it.v_target_mps, it.accel_mps2,
+                        it.omega0_radps, it.turn_accel_radps2};
   static_assert(sizeof(f) == kIntentBytes, "intent extension layout");
-  for (int k = 0; k < 8; ++k) put_f64(&b[std::size_t(8 * k)], f[k]);
+  for (int k = 0; k < 10; ++k) put_f64(&b[std::size_t(8 * k)], f[k]);
   return b;
 }
 

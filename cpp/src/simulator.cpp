@@ -183,6 +183,8 @@ struct Simulator::Impl {
            std::isnan(rec.predictions.truncated_at_s);
   }
   void announce_departures();
+  /// Appends the intents flown from this step (SimResult::intent_log); set: phase2 ran for i.
+  void record_intents(const std::vector<std::uint8_t>* set);
   bool finished() const {
     return k >= k_max || std::none_of(active.begin(), active.end(), [](auto f) { return f; });
   }
@@ -591,7 +593,7 @@ void Simulator::Impl::phase2(std::size_t i) {
     intent_now[i] = sender_intent(  // UAVF's committed primitive (§5.9) and speed plan (§4.7)
         a.memory.commit, t(), v, w,
         turn_duration_s(a.chosen_direction_rad, state[i].heading_rad, w, cfg.horizon_s),
-        a.plan_v_target_mps, a.plan_accel_mps2, a.v_cap_mps, cfg.limits);
+        a.plan_v_target_mps, a.plan_accel_mps2, a.v_cap_mps, cfg.limits, cfg.dt_s);
     has_intent[i] = 1;
   }
   accel_mps2[i] = (next.velocity() - vel0) / cfg.dt_s;
@@ -602,6 +604,18 @@ void Simulator::Impl::phase2(std::size_t i) {
     just_arrived[i] = 1;
     rec.arrived_s[i] = t_next;
     a.events.push_back(SimEvent{t_next, cfg.drones[i].id, -1, EventKind::Arrived, t_next});
+  }
+}
+
+void Simulator::Impl::record_intents(const std::vector<std::uint8_t>* set) {
+  if (cfg.pred_err_horizons_s.empty()) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool on = set && (*set)[i] && cfg.drones[i].cooperative;
+    const Intent& it = intent_now[i];
+    const double row[10] = {it.t_s, it.v_mps, it.omega_radps, it.turn_s, it.t_v_s,
+                            it.v_target_mps, it.accel_mps2, it.omega0_radps,
+                            it.turn_accel_radps2, 1.0};
+    for (double x : row) rec.intent_log.push_back(on ? x : kNaN);
   }
 }
 
@@ -711,7 +725,10 @@ void Simulator::step() {
   }
   {
     detail::PhaseTimer tm(prof, sp, detail::kMotion);
+    const std::vector<std::uint8_t> was_active =
+        m.cfg.pred_err_horizons_s.empty() ? std::vector<std::uint8_t>{} : m.active;
     m.pool.parallel_for(m.n, [&](std::size_t i) { m.phase2(i); });
+    m.record_intents(&was_active);
   }
   ++m.k;
   detail::PhaseTimer tr(prof, sp, detail::kRecording);
@@ -728,6 +745,7 @@ SimResult Simulator::run() {
   while (!m.finished()) step();
   m.finalised = true;
   m.record_sample(false);
+  m.record_intents(nullptr);
   m.rec.t_end_s = m.t();
   m.add_counters();
   if (m.cfg.profile_phases) m.add_phase_times();

@@ -107,7 +107,8 @@ void commit_fresh(const Candidate& chosen, const CandidateParams& cand, const Pl
   out.v_mps = chosen.v_mps;
   out.omega0_radps = chosen.omega0_radps;
   out.omega_radps = chosen.omega_radps;
-  out.d_omega_step = chosen.d_omega_step;
+  // resolved (the planner's step when the candidate has none): announced as the ramp (§4.8)
+  out.d_omega_step = chosen.d_omega_step >= 0.0 ? chosen.d_omega_step : cand.d_omega_step();
   const int nt = chosen.n_turn_steps < 0 ? cand.n_turn_steps() : chosen.n_turn_steps;
   out.turn_s = double(nt) * cand.rollout_dt_s;
   out.direction_rad = chosen.direction_rad;

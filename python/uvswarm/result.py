@@ -90,6 +90,10 @@ class Result:
         predictions: the neighbour trajectories the planners used
             (:class:`uvswarm.predictions.PredictedTrajectories`), None unless recorded
             (``simulate(..., record_predictions_every=k)``).
+        intent_log: (T, N, 10) the intent each cooperative drone flies from t — t_s, v_mps,
+            omega_radps, turn_s, t_v_s, v_target_mps, accel_mps2, omega0_radps,
+            turn_accel_radps2, 1 — NaN rows when none; only with ``pred_err_horizons_s``
+            (the perfect-intent floor, docs/algorithm.md §4.8), not stored in .npz; else None.
         options: the simulate() overrides that are not Scenario fields (sensing, tracking,
             link, threat, recording), so the run can be replayed exactly.
     """
@@ -116,6 +120,7 @@ class Result:
     wall_time_s: float = 0.0
     options: Dict[str, Any] = field(default_factory=dict)
     predictions: Optional[PredictedTrajectories] = None
+    intent_log: Optional[np.ndarray] = None
 
     # ------------------------------------------------------------------ derived
     @property

@@ -306,4 +306,5 @@ def simulate(
         pred_err_horizon=np.asarray(raw["pred_err_horizon"], dtype=float),
         wall_time_s=float(raw["wall_time_s"]),
         predictions=predictions,
+        intent_log=np.asarray(raw["intent_log"], dtype=float) if "intent_log" in raw else None,
     )

@@ -8,14 +8,16 @@
 ///   u8 version (= 1) | i32 sender_id | u64 seq | f64 timestamp_s |
 ///   f64 p_x | f64 p_y | f64 v_x | f64 v_y | f64 a_x | f64 a_y
 /// Wire message = payload + 32-byte tag (kWireBytes = 101 bytes).
-/// A message that carries an intent (StateMessage::has_intent, intent.hpp) has version = 3 and
-/// the intent extension (kIntentBytes = 64) appended to the payload before the tag:
+/// A message that carries an intent (StateMessage::has_intent, intent.hpp) has version = 4 and
+/// the intent extension (kIntentBytes = 80) appended to the payload before the tag:
 ///   f64 heading_rad | f64 intent.t_s | f64 intent.v_mps | f64 intent.omega_radps |
-///   f64 intent.turn_s | f64 intent.t_v_s | f64 intent.v_target_mps | f64 intent.accel_mps2
-///                                            (wire: 69 + 64 + 32 = 165 bytes)
-/// so the announced plan (turn and speed plan) is authenticated like the state. (Version 2 was
-/// the 40-byte extension without the speed plan, issue 8 before the speed plan; a version
-/// byte never changes meaning, so a tag over one layout never verifies as the other.)
+///   f64 intent.turn_s | f64 intent.t_v_s | f64 intent.v_target_mps | f64 intent.accel_mps2 |
+///   f64 intent.omega0_radps | f64 intent.turn_accel_radps2
+///                                            (wire: 69 + 80 + 32 = 181 bytes)
+/// so the announced plan (turn, its ramp and the speed plan) is authenticated like the state.
+/// (Version 2 was the 40-byte extension without the speed plan, version 3 the 64-byte one
+/// without the ramp; a version byte never changes meaning, so a tag over one layout never
+/// verifies as another: an old-layout message is rejected as BadMac, never reinterpreted.)
 /// A receiver (MessageVerifier) rejects, in this order: an id not on the swarm roster, a tag
 /// that does not verify (constant-time compare), a sequence number already seen or older than
 /// the anti-replay window (64 numbers behind the newest, the IPsec/DTLS sliding window). The
@@ -35,7 +37,7 @@ namespace uvswarm {
 constexpr std::size_t kPayloadBytes = 69;
 constexpr std::size_t kMacBytes = 32;
 constexpr std::size_t kWireBytes = kPayloadBytes + kMacBytes;
-constexpr std::size_t kIntentBytes = 64;
+constexpr std::size_t kIntentBytes = 80;
 constexpr int kReplayWindow = 64;
 
 using Mac = std::array<std::uint8_t, kMacBytes>;

@@ -68,6 +68,11 @@ struct SimResult {
   std::vector<SimEvent> events;      ///< sorted by (t, drone, other, kind)
   std::vector<PredErrorRow> pred_err;
   std::vector<PredHorizonRow> pred_err_horizon;
+  /// (T, N, 10) the intent each cooperative drone flies from t (decided at t, announced from
+  /// t + dt): t_s, v, omega, turn_s, t_v_s, v_target, accel, omega0, turn_accel (intent.hpp)
+  /// and 1 (present); all NaN when none. Recorded only with pred_err_horizons_s (the
+  /// perfect-intent floor of docs/algorithm.md §4.8); empty otherwise.
+  std::vector<double> intent_log;
   /// The predictions the planners used (SimConfig::record_predictions; empty when off).
   PredictionLog predictions;
   double wall_time_s = 0.0;          ///< wall time of the whole run [s]
