@@ -143,7 +143,9 @@ void bind_data(py::module_& m) {
                              [](const PlannerMemory& s) { return s.commit.omega_radps; })
       .def_property_readonly("commit_turn_s", [](const PlannerMemory& s) { return s.commit.turn_s; })
       .def_property_readonly("commit_omega0_radps",
-                             [](const PlannerMemory& s) { return s.commit.omega0_radps; })
+                             [](const PlannerMemory& s) { return s.commit.omega0_radps; },
+                             "UAVF: turn rate at the committed primitive's start, where its ramp "
+                             "starts [rad/s].")
       .def_property_readonly("commit_d_omega_step",
                              [](const PlannerMemory& s) { return s.commit.d_omega_step; },
                              "turn-rate change per decision of the committed ramp [rad/s]")

@@ -211,6 +211,7 @@ SimConfig parse_config(const py::dict& d) {
     s.get("sojourn_ct_s", c.tracking.sojourn_ct_s);
     s.get("horizon_tau_acc_s", c.tracking.horizon_tau_acc_s);
     s.get("horizon_tau_omega_s", c.tracking.horizon_tau_omega_s);
+    s.get("horizon_tau_uv_s", c.tracking.horizon_tau_uv_s);
     s.get("max_future_s", c.tracking.max_future_s);
     s.get("max_buffered", c.tracking.max_buffered);
     s.get("gate_prob", c.tracking.gate_prob);

@@ -255,6 +255,7 @@ void bind_tracks(py::module_& m) {
       .def_readwrite("sojourn_ct_s", &TrackManagerParams::sojourn_ct_s)
       .def_readwrite("horizon_tau_acc_s", &TrackManagerParams::horizon_tau_acc_s)
       .def_readwrite("horizon_tau_omega_s", &TrackManagerParams::horizon_tau_omega_s)
+      .def_readwrite("horizon_tau_uv_s", &TrackManagerParams::horizon_tau_uv_s)
       .def_readwrite("max_future_s", &TrackManagerParams::max_future_s)
       .def_readwrite("max_buffered", &TrackManagerParams::max_buffered)
       .def_readwrite("gate_prob", &TrackManagerParams::gate_prob)

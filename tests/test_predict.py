@@ -185,6 +185,33 @@ def test_horizon_decay_fits_a_turn_then_straight_manoeuvre(model):
     np.testing.assert_allclose(err[("now", 0.5)], err[("now", 0.0)], atol=1e-12)
 
 
+def test_uv_only_horizon_decay_applies_only_without_recent_messages():
+    """horizon_tau_uv_s (docs §4.8) replaces the horizon decay of a track with no accepted
+    state message within max_msg_age_s; a message track keeps horizon_tau_acc/omega_s; -1
+    (default) is the previous prediction exactly."""
+    def tm(tau_uv: float) -> core.TrackManager:
+        p = core.TrackManagerParams()
+        p.model = "imm"
+        p.horizon_tau_uv_s = tau_uv
+        return core.TrackManager(p)
+    dt, v = 0.1, 7.0
+    out = {}
+    for tau_uv in (-1.0, 0.05):
+        s = core.DroneState(p_m=np.zeros(2), heading_rad=0.0, v_mps=v)
+        t = tm(tau_uv)
+        for k in range(30):  # messages while turning, until t = 2.9 s
+            t.update_state_message(core.StateMessage(
+                sender_id=1, timestamp_s=k * dt, p_m=s.p_m,
+                v_mps=v * np.array([math.cos(s.heading_rad), math.sin(s.heading_rad)])))
+            s = core.arc_step(s, v, 0.8, dt) if k < 29 else s
+        out[("msg", tau_uv)] = np.asarray(t.predict_trajectory(1, 2.9, 3.0, dt).mean_m)
+        out[("uv", tau_uv)] = np.asarray(t.predict_trajectory(1, 3.6, 3.0, dt).mean_m)  # 0.7 s on
+    np.testing.assert_array_equal(out[("msg", -1.0)], out[("msg", 0.05)])
+    assert np.linalg.norm(out[("uv", -1.0)][-1] - out[("uv", 0.05)][-1]) > 0.5
+    with pytest.raises(ValueError, match="horizon_tau_uv_s"):
+        simulate(parallel_lanes(), predictor="imm", tracking__horizon_tau_uv_s=-2.0)
+
+
 @pytest.mark.parametrize("pred", PREDICTORS)
 def test_every_predictor_runs_scenario_toml_round_trip(pred):
     sc = parallel_lanes()

@@ -10,7 +10,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from uvswarm.prediction_floors import FLOORS, extrapolate, floor_rows
+from uvswarm.prediction_floors import FLOORS, extrapolate, floor_rows, floor_runs
+from uvswarm.prediction_report import prediction_rows, render_prediction_table
 from uvswarm.scenario import DroneSpec, Scenario
 from uvswarm.simulate import simulate
 
@@ -71,6 +72,15 @@ def test_perfect_intent_is_exact_for_straight_lanes_and_rows_keep_their_pairs():
     for f in FLOORS:
         assert np.max(fr[f][:, 4]) < 1e-6, f
         np.testing.assert_array_equal(fr[f][:, :4], r.pred_err_horizon[:, :4])
+    # the reproduce table's floor rows (§4.8): labelled by the run, every pair set, no outcome
+    runs = floor_runs({"scenario": "lanes", "planner": "vfh_plus", "predictor": "intent"}, r)
+    rows = prediction_rows(runs)
+    assert [x["predictor"] for x in rows] == ["intent run, floor: best extrapolation",
+                                              "intent run, floor: perfect intent"]
+    assert all("outcome" not in x and "horizons_within_R2" in x for x in rows)
+    assert "floor: perfect intent" in "\n".join(render_prediction_table(rows))
+    r.intent_log = None
+    assert floor_runs({"scenario": "lanes", "planner": "vfh_plus", "predictor": "intent"}, r) == []
 
 
 def test_bad_model_and_missing_intent_log_raise_value_error():

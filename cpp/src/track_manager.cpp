@@ -37,6 +37,7 @@ void TrackManagerParams::validate() const {
   check_positive("sojourn_ct_s", sojourn_ct_s);
   check_range("horizon_tau_acc_s", horizon_tau_acc_s, 0.0, 1e3);
   check_range("horizon_tau_omega_s", horizon_tau_omega_s, 0.0, 1e3);
+  check_range("horizon_tau_uv_s", horizon_tau_uv_s, -1.0, 1e3);
   check_range("max_msg_age_s", max_msg_age_s, 0.0, 60.0);
   check_range("max_future_s", max_future_s, 0.0, 10.0);
   UVSWARM_CHECK(max_buffered >= 1 && max_buffered <= 10000,
@@ -480,6 +481,14 @@ std::vector<int> TrackManager::flagged_ids() const {
   return out;
 }
 
+TrackManagerParams TrackManager::horizon_params(int id, double t_s) const {
+  if (params_.horizon_tau_uv_s < 0.0 || t_s - last_message_s(id) <= params_.max_msg_age_s)
+    return params_;
+  TrackManagerParams p = params_;  // a UV-only track (§4.8)
+  p.horizon_tau_acc_s = p.horizon_tau_omega_s = params_.horizon_tau_uv_s;
+  return p;
+}
+
 double TrackManager::last_message_s(int id) const {
   const auto it = integrity_.find(id);
   return it == integrity_.end() ? -HUGE_VAL : it->second.last_applied_s;
@@ -509,7 +518,8 @@ PredictedTrajectory TrackManager::predict_trajectory(int id, double t_s, double 
                                                      double dt_s) const {
   const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // capped: no bad_alloc
   TrackEstimate e = estimate(id, t_s);
-  if (!e.turn.empty()) return turn_track_trajectory(e.turn, params_, t_s, horizon_s, dt_s);
+  if (!e.turn.empty())
+    return turn_track_trajectory(e.turn, horizon_params(id, t_s), t_s, horizon_s, dt_s);
   PredictedTrajectory tr;
   tr.t0_s = t_s;
   tr.dt_s = dt_s;
@@ -522,7 +532,7 @@ void TrackManager::predict_trajectory_into(int id, double t_s, double horizon_s,
   const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // capped: no bad_alloc
   const TrackEstimate e = estimate(id, t_s);
   if (!e.turn.empty()) {
-    out = turn_track_trajectory(e.turn, params_, t_s, horizon_s, dt_s);
+    out = turn_track_trajectory(e.turn, horizon_params(id, t_s), t_s, horizon_s, dt_s);
     return;
   }
   out.t0_s = t_s;

@@ -688,13 +688,15 @@ class LinkStateMachine:
         ...
 class Intent:
     """
-    Announced plan: turn rate omega for turn_s from t_s, then straight; speed v in the period from t_v_s, then towards v_target by accel*dt per period (accel 0: v held).
+    Announced plan: turn rate omega for turn_s from t_s, then straight; speed v in the period from t_v_s, then towards v_target by accel*dt per period (accel 0: v held); a ramped turn (turn_accel > 0) moves the turn rate from omega0 towards omega and back to 0 by turn_accel*dt per period.
     """
     def __init__(self, **kwargs) -> None:
         """
         Construct from keyword arguments (unknown keywords raise ValueError).
         """
     def speed_at_period(self, j: typing.SupportsInt | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        ...
+    def omega_at_period(self, k: typing.SupportsInt | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
         ...
     def validate(self) -> None:
         ...
@@ -703,6 +705,12 @@ class Intent:
         ...
     @accel_mps2.setter
     def accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def omega0_radps(self) -> float:
+        ...
+    @omega0_radps.setter
+    def omega0_radps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def omega_radps(self) -> float:
@@ -721,6 +729,12 @@ class Intent:
         ...
     @t_v_s.setter
     def t_v_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_accel_radps2(self) -> float:
+        ...
+    @turn_accel_radps2.setter
+    def turn_accel_radps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def turn_s(self) -> float:
@@ -925,6 +939,12 @@ class TrackManagerParams:
         ...
     @horizon_tau_omega_s.setter
     def horizon_tau_omega_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon_tau_uv_s(self) -> float:
+        ...
+    @horizon_tau_uv_s.setter
+    def horizon_tau_uv_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def init_acc_sigma_mps2(self) -> float:
@@ -1535,6 +1555,12 @@ class PlannerMemory:
     @property
     def commit_turn_s(self) -> float:
         """UAVF: turn duration of the committed primitive from its start [s]."""
+    @property
+    def commit_omega0_radps(self) -> float:
+        """UAVF: turn rate at the committed primitive's start, where its ramp starts [rad/s]."""
+    @property
+    def commit_d_omega_step(self) -> float:
+        """turn-rate change per decision of the committed ramp [rad/s]"""
     @property
     def next_waypoint(self) -> int:
         ...

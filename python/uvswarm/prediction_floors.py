@@ -144,3 +144,27 @@ def floor_rows(result: Any, rows: np.ndarray, floors: tuple[str, ...] = FLOORS
         r[:, 4] = e[keep]
         out[f] = r
     return out
+
+
+#: Floors shown in the ``uvswarm reproduce`` table (label suffix of the predictor column).
+TABLE_FLOORS = (("best", "floor: best extrapolation"), ("intent_perfect", "floor: perfect intent"))
+
+
+def floor_runs(run: dict[str, Any], result: Any) -> list[dict[str, Any]]:
+    """Pseudo-runs for :func:`uvswarm.prediction_report.prediction_rows`: the TABLE_FLOORS of
+    ``result`` over its pair sets, labelled "<predictor> run, <floor label>" (no outcome).
+    Empty when the result carries no intent log (e.g. read back from a file)."""
+    from .prediction_report import PAIR_SETS, rows_within
+
+    if result is None or getattr(result, "intent_log", None) is None:
+        return []
+    fr = floor_rows(result, result.pred_err_horizon, tuple(f for f, _ in TABLE_FLOORS))
+    out = []
+    for f, label in TABLE_FLOORS:
+        r = {"scenario": run["scenario"], "planner": run["planner"],
+             "predictor": f"{run['predictor']} run, {label}"}
+        for key, _, attr in PAIR_SETS:
+            r[f"pred_err_horizon{key}"] = fr[f] if attr is None else rows_within(
+                result, fr[f], float(getattr(result.scenario.fence, attr)))
+        out.append(r)
+    return out

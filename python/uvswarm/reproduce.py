@@ -17,6 +17,7 @@ from typing import Any
 from . import builtins
 from .campaign import Task, run_tasks
 from .optional import have
+from .prediction_floors import floor_runs
 from .prediction_report import (PRED_HORIZONS_S, pair_sets, prediction_rows,
                                 render_prediction_table)
 from .report import PLANNER_ORDER, aggregate, render_markdown, write_report
@@ -119,11 +120,15 @@ def reproduce(out_dir: str | Path = "results", seeds: int = 10, quick: bool = Fa
     pred_outs, outs = outs[n_main:], outs[:n_main]
     _raise_failed(outs, "runs")
     _raise_failed(pred_outs, "prediction runs")
-    pred_rows = prediction_rows([
+    pred_runs = [
         {"scenario": o["task"]["scenario"], "planner": o["task"]["planner"],
          "predictor": dict(o["task"]["options"])["predictor"], "metrics": o["metrics"],
          **{f"pred_err_horizon{k}": v for k, v in pair_sets(o["result"]).items()}}
-        for o in pred_outs])
+        for o in pred_outs]
+    for run, o in zip(list(pred_runs), pred_outs):  # oracle floors of the intent runs (§4.8)
+        if run["predictor"] == "intent":
+            pred_runs += floor_runs(run, o["result"])
+    pred_rows = prediction_rows(pred_runs)
     metrics = [o["metrics"] for o in outs]
     results = {(o["task"]["scenario"], o["task"]["planner"]): o["result"] for o in outs
                if o["result"] is not None}

@@ -65,6 +65,7 @@ _SECTIONS: Dict[str, Tuple[str, ...]] = {
         "sojourn_ct_s",
         "horizon_tau_acc_s",
         "horizon_tau_omega_s",
+        "horizon_tau_uv_s",
         "max_future_s",
         "max_buffered",
         "gate_prob",

@@ -58,6 +58,10 @@ struct TrackManagerParams {
   /// constant (the plain CA / CT extrapolation). The filters themselves are unchanged.
   double horizon_tau_acc_s = 0.5;
   double horizon_tau_omega_s = 0.5;
+  /// The same time constant for both, for a track with no accepted state message within
+  /// max_msg_age_s (a UV-only track: its acceleration and turn-rate estimates are mostly range
+  /// noise, docs/algorithm.md §4.8), [0, 1e3] s; < 0 (default -1) = the two above.
+  double horizon_tau_uv_s = -1.0;
   // --- message integrity and numerics (docs/threat-model.md, docs/algorithm.md section 4b) ---
   /// State messages stamped more than this after the receiver's clock are rejected, [0, 10] s.
   double max_future_s = 0.1;
@@ -153,6 +157,9 @@ class TrackManager {
 
  private:
   struct Impl;
+  /// params_ with the horizon decay of a UV-only track when id has no accepted state message
+  /// within max_msg_age_s of t_s (horizon_tau_uv_s >= 0), else params_.
+  TrackManagerParams horizon_params(int id, double t_s) const;
   /// A buffered measurement: kind, time, value, noise, observer, and the estimate after it.
   struct Buffered {
     int kind = 0;  ///< 0 range+bearing, 1 range only, 2 state message
