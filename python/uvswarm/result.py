@@ -93,7 +93,7 @@ class Result:
         intent_log: (T, N, 10) the intent each cooperative drone flies from t — t_s, v_mps,
             omega_radps, turn_s, t_v_s, v_target_mps, accel_mps2, omega0_radps,
             turn_accel_radps2, 1 — NaN rows when none; only with ``pred_err_horizons_s``
-            (the perfect-intent floor, docs/algorithm.md §4.8), not stored in .npz; else None.
+            (the perfect-intent floor, docs/algorithm.md §4.8); else None.
         options: the simulate() overrides that are not Scenario fields (sensing, tracking,
             link, threat, recording), so the run can be replayed exactly.
     """
@@ -172,6 +172,8 @@ class Result:
         arrays["meta_json"] = np.array(json.dumps(meta, default=_json_default))
         if self.predictions is not None:
             arrays.update(self.predictions.to_arrays())
+        if self.intent_log is not None:
+            arrays["intent_log"] = self.intent_log
         np.savez_compressed(path, **arrays)
 
     @classmethod
@@ -185,6 +187,7 @@ class Result:
                 z["event_value"],
             )
             predictions = PredictedTrajectories.from_arrays(z)  # None in older files
+            intent_log = z["intent_log"] if "intent_log" in z.files else None
         return cls(
             scenario=scenario_from_dict(meta["scenario"]),
             planner=meta["planner"],
@@ -193,6 +196,7 @@ class Result:
             wall_time_s=float(meta["wall_time_s"]),
             options=dict(meta.get("options", {})),
             predictions=predictions,
+            intent_log=intent_log,
             **arrays,
         )
 
