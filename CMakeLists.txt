@@ -92,6 +92,18 @@ if(UVSWARM_BUILD_PYTHON)
   set(UVSWARM_BINDINGS_OPT "-O1" CACHE STRING "Optimisation flag of the binding units (not Debug)")
   target_compile_options(_core PRIVATE $<$<NOT:$<CONFIG:Debug>>:${UVSWARM_BINDINGS_OPT}>)
   target_compile_definitions(_core PRIVATE UVSWARM_VERSION="${PROJECT_VERSION}")
+  # Unity build of the binding units in two groups of about equal compile time, so they still
+  # use both cores: each unit spends ~10 s parsing pybind11 and Eigen before its own code.
+  if(UVSWARM_UNITY)
+    set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+    set(_bind ${CMAKE_CURRENT_SOURCE_DIR}/bindings)
+    set_source_files_properties(${_bind}/bind_ukf.cpp ${_bind}/bind_sim.cpp ${_bind}/bind_auth.cpp
+      ${_bind}/bind_fence.cpp ${_bind}/bind_scale.cpp ${_bind}/module.cpp
+      PROPERTIES UNITY_GROUP bind_a)
+    set_source_files_properties(${_bind}/bind_predict.cpp ${_bind}/bind_planner.cpp
+      ${_bind}/bind_channel.cpp ${_bind}/bind_common.cpp ${_bind}/bind_orca.cpp
+      ${_bind}/bind_sweep.cpp PROPERTIES UNITY_GROUP bind_b)
+  endif()
   install(TARGETS _core DESTINATION uvswarm)
 endif()
 

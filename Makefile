@@ -16,7 +16,8 @@ EXTRAS ?= test,plot,progress,campaign
 # pyrvo (RVO2, the oracle of the ORCA tests) without its unused heavy dependency: --no-deps.
 PYRVO  := "pyrvo>=0.4.3,<0.5"
 
-SKBUILD := -Cbuild-dir=$(BUILD) $(if $(CCACHE),-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
+SKBUILD := --config-settings=build-dir=$(BUILD) \
+           $(if $(CCACHE),--config-settings=cmake.define.CMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
 PIP     := CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) bash scripts/pip-install.sh $(PY) $(BUILD)-pip.log
 
 .PHONY: all deps venv install install-tests install-dev reproduce safety test ctest pytest bench clean \
@@ -29,25 +30,24 @@ deps:
 
 $(VENV)/bin/python:
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install -q --upgrade pip
 
 venv: $(VENV)/bin/python
 
 # The way users install it: isolated build of the wheel (scikit-build-core + pybind11).
 install: deps venv
-	$(PIP) $(SKBUILD) ".[$(EXTRAS)]"
-	$(PY) -m pip install -q --no-deps $(PYRVO)
+	$(PIP) "$(EXTRAS)" $(SKBUILD)
+	$(PY) -m pip install -q --no-compile --no-deps $(PYRVO)
 
 # The same install, with the ctest executables built in the same tree.
 install-tests: deps venv
-	$(PIP) $(SKBUILD) -Ccmake.define.UVSWARM_BUILD_TESTS=ON ".[$(EXTRAS)]"
-	$(PY) -m pip install -q --no-deps $(PYRVO)
+	$(PIP) "$(EXTRAS)" $(SKBUILD) --config-settings=cmake.define.UVSWARM_BUILD_TESTS=ON
+	$(PY) -m pip install -q --no-compile --no-deps $(PYRVO)
 
 # Fast edit-compile loop for developers.
 install-dev: deps venv
 	$(PY) -m pip install -q scikit-build-core pybind11 ninja ".[$(EXTRAS)]"
 	$(PY) -m pip install -q --no-build-isolation -e .
-	$(PY) -m pip install -q --no-deps $(PYRVO)
+	$(PY) -m pip install -q --no-compile --no-deps $(PYRVO)
 
 # The reproduction needs only the plotting and progress extras (not the test oracles or Dask).
 reproduce: EXTRAS = plot,progress
