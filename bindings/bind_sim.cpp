@@ -192,6 +192,7 @@ SimConfig parse_config(const py::dict& d) {
     s.get("range_bias_sigma_m", f.range_bias_sigma_m);
     s.get("uv_only_margin_m", f.uv_only_margin_m);
     s.get("degraded_speed_factor", f.degraded_speed_factor);
+    s.get("blind_policy", f.blind_policy);
     s.get("forge_offset_m", f.forge_offset_m);
     s.get("replay_lag_s", f.replay_lag_s);
     s.get("future_offset_s", f.future_offset_s);

@@ -72,10 +72,25 @@ def test_replay_without_authentication_not_applied_twice() -> None:
 
 @pytest.mark.parametrize("fault", ["no_broadcast", "no_ranging", "unrangeable"])
 def test_failed_transceiver_no_collision(fault) -> None:
+    """no_ranging flies on messages here ("messages" policy: circle_swap_8 is a closed airspace,
+    every drone broadcasts); the default hold is tested in test_blind_drone.py and below."""
     sc = with_drone(builtins.get("circle_swap_8"), 0, transceiver_fault=fault)
-    raw = run(sc)
+    raw = run(sc, faults__blind_policy="messages")
     assert int(np.sum(raw["event_kind"] == COLLISION)) == 0
     assert raw["all_arrived"]
+
+
+def test_blind_drone_holds_in_circle_swap() -> None:
+    """Default "hold": drone 0 stays at its start (the goal of the drone opposite, which then
+    cannot arrive); the others pass it without contact and arrive."""
+    sc = with_drone(builtins.get("circle_swap_8"), 0, transceiver_fault="no_ranging")
+    raw = run(sc)
+    assert int(np.sum(raw["event_kind"] == COLLISION)) == 0
+    goals = raw["goal_m"]
+    blocked = np.linalg.norm(goals - raw["p_m"][-1, 0], axis=1) < 1.0 + 2 * 0.5
+    assert blocked.sum() == 1 and not blocked[0]
+    assert np.all(np.isfinite(raw["arrived_s"][1:][~blocked[1:]]))
+    assert np.isnan(raw["arrived_s"][0])
 
 
 def test_failed_transceiver_changes_what_is_sensed() -> None:

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "uvswarm/check.hpp"
+#include "uvswarm/degraded_mode.hpp"
 #include "uvswarm/simulator.hpp"
 
 namespace uvswarm {
@@ -38,6 +39,7 @@ void FaultConfig::validate() const {
   check_range("range_bias_sigma_m", range_bias_sigma_m, 0.0, 100.0);
   check_range("uv_only_margin_m", uv_only_margin_m, 0.0, 10.0);
   check_range("degraded_speed_factor", degraded_speed_factor, 0.0, 1.0, true, false);
+  (void)parse_blind_policy(blind_policy, "blind_policy");
   check_range("forge_offset_m", forge_offset_m, 0.0, 1e4);
   check_range("replay_lag_s", replay_lag_s, 0.0, 60.0, true, false);
   check_range("future_offset_s", future_offset_s, 0.0, 1e9, true, false);

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "uvswarm/check.hpp"
+#include "uvswarm/degraded_mode.hpp"
 #include "uvswarm/faults.hpp"
 #include "uvswarm/fence.hpp"
 #include "uvswarm/message_auth.hpp"
@@ -137,6 +138,7 @@ struct Simulator::Impl {
   detail::WorkerPool pool;
   detail::Broadcaster broadcast;
   TrackManagerParams track_params;  ///< cfg.tracking with the window widened for the latency
+  BlindPolicy blind_policy = BlindPolicy::Hold;  ///< cfg.faults.blind_policy, parsed once
   int k = 0;              ///< current step index, t = k·dt
   int k_max = 0;          ///< last step index (t_max)
   std::size_t n = 0;
@@ -168,6 +170,8 @@ struct Simulator::Impl {
   void assess_and_plan(std::size_t i, Agent& a);
   bool degraded_neighbour(std::size_t i, const Agent& a, int id, std::size_t j,
                           double dist_m) const;
+  bool blind_hold(std::size_t i) const;
+  void hold_command(std::size_t i, Agent& a);
   void add_counters();
   void add_phase_times();
   void noncooperative_command(std::size_t i, Agent& a);
@@ -200,6 +204,7 @@ void Simulator::Impl::init() {
   just_arrived.assign(n, 0);
   agents.reserve(n);
   predictor = parse_predictor(cfg.predictor);
+  blind_policy = parse_blind_policy(cfg.faults.blind_policy, "faults.blind_policy");
   // A message is at most latency old on arrival: the window and timeout must cover it.
   track_params = cfg.tracking;
   track_params.model = track_model_for(predictor);
@@ -572,7 +577,31 @@ void Simulator::Impl::phase1(std::size_t i) {
     a.tracks.drop_stale(t_s);
   }
   if (cfg.record_prediction_errors) check_horizon_predictions(i, a);
+  if (blind_hold(i)) {
+    hold_command(i, a);  // own ranging failed: brake to rest and stay (docs section 7b)
+    return;
+  }
   assess_and_plan(i, a);
+}
+
+/// Drone i knows (self-test) that its own ranging failed and the policy is "hold".
+bool Simulator::Impl::blind_hold(std::size_t i) const {
+  return broadcast.fault(i) == TransceiverFault::NoRanging && blind_policy == BlindPolicy::Hold;
+}
+
+/// The blind drone's hold (degraded_mode.hpp): the braking manoeuvre of section 5.7, announced
+/// as a speed plan to rest, so that the others' braking tubes and predictions cover it.
+void Simulator::Impl::hold_command(std::size_t i, Agent& a) {
+  const HoldCommand h = blind_hold_command(state[i].v_mps, cfg.dt_s, cfg.limits);
+  a.memory.commit.valid = false;  // the hold, not a committed primitive, is what it flies
+  a.v_cmd_mps = h.v_cmd_mps;
+  a.omega_cmd_radps = h.omega_cmd_radps;
+  a.v_cap_mps = h.v_target_mps;
+  a.plan_v_target_mps = h.v_target_mps;
+  a.plan_accel_mps2 = h.accel_mps2;
+  a.chosen_direction_rad = state[i].heading_rad;
+  a.status = static_cast<std::int8_t>(PlanStatus::EmergencyStop);
+  a.max_threat = 0;
 }
 
 /// Saturates and applies drone i's command with the seed's arc motion G_B; arrival when the

@@ -72,6 +72,7 @@ class CommsSpec:
 
 TRANSCEIVER_FAULTS = ("none", "no_broadcast", "no_ranging", "unrangeable")
 ADVERSARIES = ("none", "forge", "replay", "future", "outsider")
+BLIND_POLICIES = ("hold", "messages")
 
 
 @dataclass(frozen=True)
@@ -87,6 +88,8 @@ class FaultsSpec:
     range_bias_sigma_m: float = 0.0  # per observer, drawn once from the run seed
     uv_only_margin_m: float = 0.5
     degraded_speed_factor: float = 0.7
+    # own ranging failed: "hold" (brake to rest) or "messages" (closed airspace only; docs 7b)
+    blind_policy: str = "hold"
     forge_offset_m: float = 15.0
     replay_lag_s: float = 2.0
     future_offset_s: float = 1000.0

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from typing import Callable, Optional
 
 from .geometry_check import first_disc_overlap, first_edge_crossing
-from .scenario import ADVERSARIES, TRANSCEIVER_FAULTS, PolygonSpec, Scenario
+from .scenario import ADVERSARIES, BLIND_POLICIES, TRANSCEIVER_FAULTS, PolygonSpec, Scenario
 
 Locate = Optional[Callable[[str], Optional[int]]]
 
@@ -161,6 +161,9 @@ def _check_faults(c: _Checker, sc: Scenario) -> None:
     c.range(f.range_bias_sigma_m, "faults.range_bias_sigma_m", 0.0, 100.0, unit=" m")
     c.range(f.uv_only_margin_m, "faults.uv_only_margin_m", 0.0, 10.0, unit=" m")
     c.range(f.degraded_speed_factor, "faults.degraded_speed_factor", 0.0, 1.0, lo_open=True)
+    if f.blind_policy not in BLIND_POLICIES:
+        raise c.fail("faults.blind_policy",
+                     f"must be one of {', '.join(BLIND_POLICIES)} (got {f.blind_policy!r})")
     c.range(f.forge_offset_m, "faults.forge_offset_m", 0.0, 1e4, unit=" m")
     c.range(f.replay_lag_s, "faults.replay_lag_s", 0.0, 60.0, lo_open=True, unit=" s")
     c.range(f.future_offset_s, "faults.future_offset_s", 0.0, 1e9, lo_open=True, unit=" s")

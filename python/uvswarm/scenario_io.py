@@ -203,9 +203,11 @@ def _read_drone(rd: _Reader, raw: Any, key: str) -> DroneSpec:
 def _read_faults(rd: _Reader, raw: Any) -> FaultsSpec:
     tab = rd.table(raw, "faults", _field_names(FaultsSpec))
     kw: dict[str, Any] = {n: rd.number(v, f"faults.{n}") for n, v in tab.items()
-                          if n != "authenticate"}
+                          if n not in ("authenticate", "blind_policy")}
     if "authenticate" in tab:
         kw["authenticate"] = rd.boolean(tab["authenticate"], "faults.authenticate")
+    if "blind_policy" in tab:
+        kw["blind_policy"] = rd.string(tab["blind_policy"], "faults.blind_policy")
     return FaultsSpec(**kw)
 
 

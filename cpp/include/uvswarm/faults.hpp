@@ -40,6 +40,9 @@ struct FaultConfig {
   double range_bias_sigma_m = 0.0;   ///< per-observer bias drawn once N(0, sigma^2), [0, 100] m
   double uv_only_margin_m = 0.5;     ///< radius added to a neighbour tracked by one source, [0, 10]
   double degraded_speed_factor = 0.7;  ///< v_cmd <= factor v_max when degraded, (0, 1]
+  /// A drone whose own ranging failed (degraded_mode.hpp): "hold" (brake to rest, default) or
+  /// "messages" (fly on state messages alone: only for a closed airspace, docs section 7b).
+  std::string blind_policy = "hold";
   double forge_offset_m = 15.0;      ///< "forge"/"outsider" lateral lie, [0, 1e4] m
   double replay_lag_s = 2.0;         ///< "replay" age of the re-sent message, (0, 60] s
   double future_offset_s = 1e3;      ///< "future" stamp offset, (0, 1e9] s
