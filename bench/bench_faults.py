@@ -8,6 +8,10 @@ to bench/results/faults.json.
 
     python bench/bench_faults.py            # everything (several minutes on 2 cores)
     python bench/bench_faults.py --quick    # 1 seed, fewer cases
+    python bench/bench_faults.py --cases transceiver   # only the cases whose name contains it
+
+The blind drone (transceiver=no_ranging on drone 0) holds by default (docs/algorithm.md §7b);
+The full run adds the "messages" policy (the former behaviour) for comparison (`--cases blind_policy`).
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import platform
 import time
 from pathlib import Path
@@ -36,12 +41,15 @@ def cases(quick: bool) -> List[Dict[str, Any]]:
     out += [{"name": f"latency={L}", "kw": {"latency_s": L}} for L in (0.2, 0.5, 1.0)]
     out += [{"name": f"transceiver={f}", "drone0": {"transceiver_fault": f}, "kw": {}}
             for f in ("no_broadcast", "no_ranging", "unrangeable")]
+    blind_messages = {"name": "transceiver=no_ranging,blind_policy=messages",
+                      "drone0": {"transceiver_fault": "no_ranging"},
+                      "kw": {"faults__blind_policy": "messages"}}
     out += [{"name": f"adversary={a}", "drone0": {"adversary": a}, "kw": {}}
             for a in ("forge", "replay", "future", "outsider")]
     out += [{"name": "dropout=0.5x2s", "kw": {"faults__dropout_prob": 0.5,
                                                "faults__dropout_duration_s": 2.0}},
             {"name": "range_bias=1m", "kw": {"faults__range_bias_m": 1.0}}]
-    return out[:6] if quick else out
+    return out[:6] if quick else out + [blind_messages]
 
 
 def one(name: str, case: Dict[str, Any], seed: int) -> Dict[str, Any]:
@@ -61,11 +69,14 @@ def one(name: str, case: Dict[str, Any], seed: int) -> Dict[str, Any]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--cases", default="", help="run only the cases whose name contains this")
     ap.add_argument("--out", default=str(Path(__file__).parent / "results" / "faults.json"))
     args = ap.parse_args()
     seeds = [1] if args.quick else [1, 2, 3]
-    t0 = time.perf_counter()
-    rows = [one(n, c, s) for c in cases(args.quick) for n in ENCOUNTERS for s in seeds]
+    load0 = os.getloadavg()
+    t0, c0 = time.perf_counter(), time.process_time()
+    chosen = [c for c in cases(args.quick) if args.cases in c["name"]]
+    rows = [one(n, c, s) for c in chosen for n in ENCOUNTERS for s in seeds]
     summary: Dict[str, Dict[str, int]] = {}
     for r in rows:
         s = summary.setdefault(r["case"], {"collisions": 0, "runs": 0, "not_arrived": 0})
@@ -73,7 +84,9 @@ def main() -> None:
         s["runs"] += 1
         s["not_arrived"] += 0 if r["all_arrived"] else 1
     doc = {"machine": platform.platform(), "planner": "uavf", "encounters": ENCOUNTERS,
-           "seeds": seeds, "wall_s": time.perf_counter() - t0, "summary": summary, "runs": rows}
+           "seeds": seeds, "wall_s": time.perf_counter() - t0, "cpu_s": time.process_time() - c0,
+           "load_avg_start": load0, "load_avg_end": os.getloadavg(), "summary": summary,
+           "runs": rows}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=1))
     for k, v in summary.items():
