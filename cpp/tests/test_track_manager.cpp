@@ -122,6 +122,10 @@ void test_bad_input_and_lifecycle() {
   EXPECT_TRUE(diff(before, tm.estimate(4, 0.1)) == 0.0);
   EXPECT_THROWS(tm.estimate(4, 0.0), std::invalid_argument);  // before the track time
   EXPECT_THROWS(tm.estimate(99, 1.0), std::invalid_argument);  // unknown id
+  // issue 12: horizon 1e300 overflowed the size_t sample count (UBSan float-cast-overflow)
+  // and 1e7 s threw bad_alloc; both are a clear invalid_argument before any cast or allocation
+  EXPECT_THROWS(tm.predict_trajectory(4, 0.1, 1e300, 0.1), std::invalid_argument);
+  EXPECT_THROWS(tm.predict_trajectory(4, 0.1, 1e7, 0.1), std::invalid_argument);
   tm.update_range_only(7, 0.2, 3.0, 0.1, Vec2::Zero());  // cannot start a track
   EXPECT_TRUE(!tm.has(7) && tm.rejected_count() == 1);
   tm.update_range_only(4, 0.2, 12.0, 0.1, Vec2::Zero());
