@@ -62,16 +62,17 @@ safety: install
 # Sanitizer runs (a CI step, not part of `make test`: the instrumented build of every ctest
 # executable takes several minutes on 2 cores). ASan + UBSan incl. float-cast-overflow over the
 # whole ctest suite; ThreadSanitizer over the multi-threaded simulator test.
+SAN_CCACHE := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
 sanitize: deps venv
 	cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF -DUVSWARM_SANITIZE=ON
+	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF -DUVSWARM_SANITIZE=ON $(SAN_CCACHE)
 	cmake --build build/asan -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	      ctest --test-dir build/asan --output-on-failure --no-tests=error -j $(JOBS)
 
 tsan: deps venv
 	cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF -DUVSWARM_SANITIZE_THREAD=ON
+	      -DUVSWARM_BUILD_TESTS=ON -DUVSWARM_BUILD_PYTHON=OFF -DUVSWARM_SANITIZE_THREAD=ON $(SAN_CCACHE)
 	cmake --build build/tsan -j $(JOBS) --target test_simulator
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	      ctest --test-dir build/tsan -R '^test_simulator$$' --output-on-failure --no-tests=error
