@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "uavf_commit.hpp"
+#include "uavf_depth.hpp"
 #include "uavf_scene.hpp"
 #include "uvswarm/check.hpp"
 #include "uvswarm/obstacle_reach.hpp"
@@ -200,7 +201,8 @@ std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Sce
   const double v_rest = in.limits.v_min_mps + 1e-9;
   const bool at_rest = v_lo <= v_rest && in.self.v_mps <= v_rest;
   std::size_t best = 0;
-  double best_t = -1.0;
+  FallbackKey best_key;
+  const Vec2 escape = at_rest ? escape_direction(sc, in.self.p_m) : Vec2(0.0, 0.0);
   for (std::size_t i = 0; i < cands.size() && (at_rest || cands[i].v_mps == v_lo); ++i) {
     const double w = cands[i].omega_cmd_radps;  // the first period's turn rate
     const double v = cands[i].v_mps;
@@ -210,12 +212,16 @@ std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Sce
     double t_all = HUGE_VAL, t_nc = HUGE_VAL;
     horizon_contact(P, in, sc, hp, t_all, t_nc);
     t = std::min(t, t_nc);
-    const bool better = t > best_t + kTtcTie_s ||
-                        (t >= best_t - kTtcTie_s && cands[i].v_mps == cands[best].v_mps &&
-                         std::abs(w) < std::abs(cands[best].omega_cmd_radps));
-    if (best_t < 0.0 || better) {
+    // already in contact: the least deep option moves out (§5.15)
+    FallbackKey key{t, 0.0, 0.0, v, std::abs(w)};
+    if (std::isfinite(t)) {
+      key.depth_m = std::max(braking_depth(sc, own), noncoop_depth(P, in, sc, hp));
+      const double h = in.self.heading_rad + w * in.dt_s;
+      key.escape = escape.dot(Vec2(std::cos(h), std::sin(h)));
+    }
+    if (best_key.t_s < 0.0 || fallback_better(key, best_key, kTtcTie_s)) {
       best = i;
-      best_t = std::max(best_t, t);
+      best_key = key;
     }
   }
   return best;
