@@ -15,6 +15,7 @@ void BrakingParams::validate() const {
   check_range("coop_msg_age_s", coop_msg_age_s, 0.0, 10.0);
   check_range("braking_margin_m", margin_m, 0.0, 10.0);
   check_range("noncoop_range_m", noncoop_range_m, 0.0, 1e4);
+  check_range("noncoop_grace_s", noncoop_grace_s, 0.0, 10.0);
   check_range("noncoop_horizon_s", noncoop_horizon_s, 0.0, 60.0);
 }
 

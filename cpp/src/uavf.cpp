@@ -59,6 +59,8 @@ void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double
   s.terms.sigma_d = sigma_direction(c.direction_rad, prev_dir);
   s.cost = s.terms.total(P.mu) + c.penalty +
            smoothness_cost(P.smooth, in.limits, g.smooth, c.v_mps, c.omega_cmd_radps);
+  if (!std::isnan(c.v_ref_mps))  // §5.15: a smooth candidate's squared turn rate
+    s.cost += turn2_cost(P.profile, w.data(), K, in.limits.omega_max_radps);
   s.pruned = sc.masked[std::size_t(sector_of(c.direction_rad, P.hist.n_sectors))] != 0;
 }
 
@@ -155,7 +157,8 @@ void best_continuation(const UavfParams& P, const PlanInput& in, const Scene& sc
     Candidate c = continuation_candidate(cm, in, P.cand);
     c.v_mps = cands[i].v_mps;
     c.v_ref_mps = cands[i].v_ref_mps;  // a smooth-set speed level stays one (§5.13)
-    c.penalty = cands[i].penalty;
+    // the seed's set pays w_rough; a smooth level's continuation pays no w_sharp (§5.15)
+    c.penalty = std::isnan(cands[i].v_ref_mps) ? cands[i].penalty : 0.0;
     score_one(P, in, sc, prev_dir, g, c, w, s);
     const double lb = s.cost + (s.pruned ? P.live.w_prune : 0.0);
     if (lb >= best_e.J) continue;
@@ -262,7 +265,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   // (the braking fallback uses only those)
   const std::size_t n_seed =
       recovering ? cands.size()
-                 : add_smooth_set(P.profile, in.self, in.limits, in.dt_s, P.cand,
+                 : add_smooth_set(decision_profile(P.profile, in), in.self, in.limits, in.dt_s, P.cand,
                                   smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
                                   preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m,
                                                   in.limits),

@@ -60,6 +60,8 @@ const std::vector<Spec>& uavf_specs() {
                  "extra contact radius of the braking check [m]"),
       UAVF_PARAM("noncoop_range_m", brake.noncoop_range_m, 0, 1e4, false,
                  "UV-only tracks within this range are hard-checked over the horizon [m]"),
+      UAVF_PARAM("noncoop_grace_s", brake.noncoop_grace_s, 0, 10, false,
+                 "a UV-only track inside that range for less than this is not hard yet [s]"),
       UAVF_PARAM("noncoop_horizon_s", brake.noncoop_horizon_s, 0, 60, false,
                  "look-ahead of that hard check, own roll-out continued straight [s]"),
       UAVF_PARAM("w_ttc", live.w_ttc, 0, 1e3, false, "weight of the time-to-contact term"),
@@ -106,6 +108,16 @@ const std::vector<Spec>& uavf_specs() {
                  "speed levels of the smooth set, plus its tracking level (docs 5.13)"),
       UAVF_PARAM("w_rough", profile.w_rough, 0, 1e3, false,
                  "selection penalty of the seed's non-smooth candidates (docs 5.13)"),
+      UAVF_PARAM("calm_omega_max_radps", profile.calm_omega_max_radps, 0, 100, false,
+                 "smooth-set turn-rate cap while no neighbour is above Safe (docs 5.15)"),
+      UAVF_PARAM("calm_obstacle_range_m", profile.calm_obstacle_range_m, 0, 1e4, false,
+                 "an obstacle nearer than this ends the calm (docs 5.15)"),
+      UAVF_PARAM("calm_range_m", profile.calm_range_m, 0, 1e4, false,
+                 "a neighbour nearer than this ends the calm (docs 5.15)"),
+      UAVF_PARAM("calm_turn_time_s", profile.calm_turn_time_s, 0.1, 1e3, false,
+                 "in calm the cap is at least the heading error over this time (docs 5.15)"),
+      UAVF_PARAM("w_turn2", profile.w_turn2, 0, 1e3, false,
+                 "weight of the mean squared turn rate over the horizon (docs 5.15)"),
   };
   return s;
 }

@@ -18,6 +18,37 @@ void JerkProfileParams::validate() const {
   UVSWARM_CHECK(n_speeds >= 1 && n_speeds <= 51,
                 "smooth_n_speeds = " << n_speeds << " (allowed: [1, 51])");
   check_range("w_rough", w_rough, 0.0, 1e3);
+  check_range("calm_omega_max_radps", calm_omega_max_radps, 0.0, 100.0);
+  check_range("calm_obstacle_range_m", calm_obstacle_range_m, 0.0, 1e4);
+  check_range("calm_range_m", calm_range_m, 0.0, 1e4);
+  check_range("calm_turn_time_s", calm_turn_time_s, 0.1, 1e3);
+  check_range("w_turn2", w_turn2, 0.0, 1e3);
+}
+
+double turn2_cost(const JerkProfileParams& p, const double* w_radps, int K,
+                  double omega_max_radps) {
+  if (!(p.w_turn2 > 0.0) || K <= 0 || !(omega_max_radps > 0.0)) return 0.0;
+  double sq = 0.0;
+  for (int k = 0; k < K; ++k) sq += w_radps[k] * w_radps[k];
+  return p.w_turn2 * sq / (double(K) * omega_max_radps * omega_max_radps);
+}
+
+JerkProfileParams decision_profile(const JerkProfileParams& p, const PlanInput& in) {
+  JerkProfileParams q = p;
+  if (!(p.calm_omega_max_radps > 0.0)) return q;
+  if (in.neighbours)
+    for (const NeighbourTrack& nb : *in.neighbours)
+      if (nb.threat != ThreatState::Safe || (nb.p_m - in.self.p_m).norm() < p.calm_range_m)
+        return q;
+  if (in.obstacles && !in.obstacles->empty() &&
+      in.obstacles->signed_distance(in.self.p_m) < p.calm_obstacle_range_m)
+    return q;
+  const Vec2 to_goal = in.goal_m - in.self.p_m;
+  const double err =
+      std::abs(wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - in.self.heading_rad));
+  const double cap = std::max(p.calm_omega_max_radps, err / p.calm_turn_time_s);
+  q.omega_max_radps = p.omega_max_radps > 0.0 ? std::min(p.omega_max_radps, cap) : cap;
+  return q;
 }
 
 void jerk_accel_window(const KinematicLimits& lim, double v_mps, double a_prev_mps2,
@@ -81,7 +112,6 @@ std::size_t add_smooth_set(const JerkProfileParams& p, const DroneState& s,
                            double a_prev_mps2, double v_pref_mps, std::vector<Candidate>& cands) {
   const std::size_t n_seed = cands.size();
   if (!p.enabled()) return n_seed;
-  for (Candidate& c : cands) c.penalty = p.w_rough;
   const double v = std::clamp(s.v_mps, lim.v_min_mps, lim.v_max_mps);
   double a_lo = 0.0, a_hi = 0.0;
   jerk_accel_window(lim, v, a_prev_mps2, p.jerk_max_mps3, dt_s, a_lo, a_hi);
@@ -115,6 +145,12 @@ std::size_t add_smooth_set(const JerkProfileParams& p, const DroneState& s,
     targets.push_back(-w_cap);
     targets.push_back(w_cap);
   }
+  // the seed's set pays w_rough, and w_sharp too when it turns sharper than the cap (§5.15)
+  for (Candidate& c : cands)
+    c.penalty = p.w_rough + (w_cap < lim.omega_max_radps &&
+                                     std::abs(c.omega_radps) > std::max(w_cap, std::abs(w0)) + 1e-9
+                                 ? p.w_sharp
+                                 : 0.0);
   const std::size_t n_levels = targets.size();
   std::vector<double> prof(static_cast<std::size_t>(cp.n_steps()));
   cands.reserve(n_seed + speeds.size() * (n_levels + 4));

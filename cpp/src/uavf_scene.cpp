@@ -179,7 +179,13 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
     // Hard horizon check only for a UV-only track within noncoop_range_m (inside R2 a
     // cooperative drone broadcasts, so a silent one there is an intruder); its look-ahead is
     // noncoop_horizon_s (>= the horizon), §5.12.
-    const bool hard_nc = !coop && (nb.p_m - in.self.p_m).norm() <= P.brake.noncoop_range_m;
+    // (§5.15: not during the grace after it entered that range — a cooperative drone's first
+    // message arrives a link period after it crosses R2, and its silence then is no intrusion)
+    const Vec2 rel_nc = nb.p_m - in.self.p_m;
+    const bool hard_nc =
+        !coop && rel_nc.norm() <= P.brake.noncoop_range_m &&
+        (rel_nc - (nb.v_mps - in.self.velocity()) * P.brake.noncoop_grace_s).norm() <=
+            P.brake.noncoop_range_m;
     const int K_nb = hard_nc ? std::max(K, int(std::lround(P.brake.noncoop_horizon_s / dt))) : K;
     resample_neighbour(nb, in.t_s, dt, K_nb, P.sigma_scale, pts, extra);
     const double sp = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);

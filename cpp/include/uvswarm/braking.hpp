@@ -32,6 +32,11 @@ struct BrakingParams {
                                  ///< inside it cooperative drones broadcast) must be avoided
                                  ///< over the whole horizon (hard); farther ones only enter the
                                  ///< time-to-contact cost [m], [0, 1e4]
+  double noncoop_grace_s = 0.5;  ///< a UV-only track that entered noncoop_range_m less than this
+                                 ///< ago (back-extrapolated along the relative velocity) is not
+                                 ///< hard yet: a cooperative drone's first state message needs
+                                 ///< the link and one period after it crosses R2 (docs §5.15;
+                                 ///< 0 = none) [s], [0, 10]
   double noncoop_horizon_s = 8.0; ///< the hard check of such a track looks this far ahead, the
                                  ///< own roll-out continued straight past the horizon: resting
                                  ///< in an intruder's path is not "free" because contact comes

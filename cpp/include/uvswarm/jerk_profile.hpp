@@ -13,6 +13,7 @@
 
 #include "uvswarm/candidates.hpp"
 #include "uvswarm/kinematics.hpp"
+#include "uvswarm/planner.hpp"
 
 namespace uvswarm {
 
@@ -30,7 +31,7 @@ struct JerkProfileParams {
   double omega_max_radps = 0.0;
   /// Selection penalty of a smooth candidate whose target |turn rate| exceeds omega_max_radps
   /// [-], [0, 1e3] (it stays available where a sharper turn pays, e.g. at an obstacle).
-  double w_sharp = 0.5;
+  double w_sharp = 1.0;
   /// Speed levels of the smooth set over its acceleration window (plus the tracking level),
   /// [1, 51].
   int n_speeds = 3;
@@ -38,6 +39,25 @@ struct JerkProfileParams {
   /// one of them is flown only when it beats every smooth one by more than this (e.g. when no
   /// smooth candidate is braking-safe).
   double w_rough = 1.5;
+  /// Turn-rate cap of the smooth set while the drone is *calm* [rad/s], [0, 100]; 0 = none
+  /// (§5.15): no neighbour above Safe or within calm_range_m, and no static obstacle within
+  /// calm_obstacle_range_m.
+  /// Applied like omega_max_radps (targets beyond it pay w_sharp), the tighter of the two.
+  double calm_omega_max_radps = 0.3;
+  /// In calm, the cap is at least |heading error to the goal| / calm_turn_time_s [s], [0.1, 1e3]:
+  /// a large alignment turn is spread over this time instead of being flown at the cap
+  /// (or won by a sharp seed turn).
+  double calm_turn_time_s = 3.0;
+  /// A static obstacle nearer than this [m], [0, 1e4], ends the calm.
+  double calm_obstacle_range_m = 30.0;
+  /// A tracked neighbour nearer than this [m], [0, 1e4], ends the calm (default R3: any
+  /// neighbour the fence reports; a dense swarm is never calm).
+  double calm_range_m = 60.0;
+  /// Weight of the quadratic turn rate over the horizon of a smooth candidate [-], [0, 1e3]
+  /// (§5.15): + w_turn2·mean_k (w_k / omega_max)², a heading change spread over a gentler,
+  /// longer turn costs less (the turn-rate RMS is quadratic in omega; sigma_v's mean |w_k|
+  /// is not: it is the same for any turn of the same angle).
+  double w_turn2 = 0.0;
   /// Throws std::invalid_argument naming the field and its allowed range.
   void validate() const;
   bool enabled() const { return jerk_max_mps3 > 0.0; }
@@ -68,6 +88,16 @@ double jerk_tracking_accel(const KinematicLimits& lim, double v_mps, double a_pr
 /// jerk-limited approach of v_pref, not from v_pref itself, which an acceleration-limited
 /// command cannot reach without overshoot). Returns the number of seed candidates (the smooth
 /// ones follow them).
+/// §5.15: w_turn2·mean_k (w_k/omega_max)² over the K steps of a smooth candidate's turn-rate
+/// profile w (0 when w_turn2 = 0).
+double turn2_cost(const JerkProfileParams& p, const double* w_radps, int K,
+                  double omega_max_radps);
+
+/// The smooth-set parameters of one decision (§5.15): p with omega_max_radps tightened to
+/// max(calm_omega_max_radps, |wrap(goal bearing - heading)| / calm_turn_time_s) when every neighbour is Safe and farther than calm_range_m and no
+/// obstacle is within calm_obstacle_range_m of the own position.
+JerkProfileParams decision_profile(const JerkProfileParams& p, const PlanInput& in);
+
 std::size_t add_smooth_set(const JerkProfileParams& p, const DroneState& s,
                            const KinematicLimits& lim, double dt_s, const CandidateParams& cp,
                            double a_prev_mps2, double v_pref_mps, std::vector<Candidate>& cands);
