@@ -19,7 +19,10 @@ from uvswarm.simulate import simulate
 
 DT = 0.1
 A_MAX = 6.0  # KinematicLimits defaults
-SMOOTH = {"jerk_max_mps3": 10.0, "lateral_jerk_max_mps3": 30.0, "turn_accel_max_radps2": 4.0}
+# calm cap off: these tests are about the §5.13 ramp itself (the cap is tested in
+# test_calm_turns.py)
+SMOOTH = {"jerk_max_mps3": 10.0, "lateral_jerk_max_mps3": 30.0, "turn_accel_max_radps2": 4.0,
+          "calm_omega_max_radps": 0.0}
 
 
 def _planner(params: dict) -> core.Planner:
