@@ -117,3 +117,12 @@ def test_gif_is_large_with_trails_that_stay_after_arrival(tmp_path):
     last = np.asarray(im.convert("RGB")).astype(int)
     blue = np.all(np.abs(last - [31, 119, 180]) < 40, axis=2)  # drone 0's trail (tab:blue)
     assert blue.sum() > 150, "the arrived drone's trail vanished"
+
+
+def test_horizon_error_figure_states_the_seeds(tmp_path, figs):
+    """The predictor figure of `uvswarm reproduce` names its seeds like every other figure."""
+    hz = {"1.0": {"mean_m": 1.0, "p95_m": 2.0}, "2.0": {"mean_m": 2.0, "p95_m": 4.0}}
+    rows = [{"scenario": "scenario1", "planner": "uavf", "predictor": q, "horizons": hz,
+             "seeds": [0, 1]} for q in ("ca", "intent")]
+    plots.plot_horizon_error_by_predictor(rows, tmp_path / "h.png")
+    assert "seeds 0, 1" in figs[-1].get_suptitle()

@@ -257,6 +257,11 @@ def plot_horizon_error_by_predictor(rows: Sequence[Any], path: str | Path) -> Pa
         ax.grid(True, linewidth=0.3)
         if ax.lines:
             ax.legend(fontsize=7)
+    seeds = sorted({int(x) for r in rows for x in r.get("seeds", ())})
+    if seeds:  # the seeds of the runs shown, like every other figure
+        fig.suptitle("neighbour prediction error by predictor (" + (
+            f"seed {seeds[0]}" if len(seeds) == 1 else "seeds " + ", ".join(map(str, seeds)))
+            + ")", fontsize=10)
     return _save(fig, path)
 
 

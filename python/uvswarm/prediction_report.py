@@ -85,6 +85,7 @@ def prediction_rows(runs: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
         ms = [r["metrics"] for r in v if r.get("metrics")]
         if ms:
             row["outcome"] = _outcome(ms)
+            row["seeds"] = sorted({int(m["seed"]) for m in ms if m.get("seed") is not None})
         out.append(row)
     return out
 
