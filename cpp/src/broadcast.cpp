@@ -54,15 +54,15 @@ void Broadcaster::build(int k, double t_s, const std::vector<DroneState>& state,
     const Vec2 side(-std::sin(state[i].heading_rad), std::cos(state[i].heading_rad));
     switch (adversary_[i]) {
       case Adversary::None:
-        out_[i] = sign_message(key_, m, seq);
+        out_[i] = SignedStateMessage{m, seq, signer_.tag(m, seq)};
         break;
       case Adversary::Forge:
         m.p_m += f.forge_offset_m * side;
-        out_[i] = sign_message(key_, m, seq);
+        out_[i] = SignedStateMessage{m, seq, signer_.tag(m, seq)};
         break;
       case Adversary::Future:
         m.timestamp_s += f.future_offset_s;
-        out_[i] = sign_message(key_, m, seq);
+        out_[i] = SignedStateMessage{m, seq, signer_.tag(m, seq)};
         break;
       case Adversary::Outsider:
         m.p_m += f.forge_offset_m * side;
@@ -70,7 +70,7 @@ void Broadcaster::build(int k, double t_s, const std::vector<DroneState>& state,
         break;
       case Adversary::Replay: {
         std::deque<SignedStateMessage>& h = sent_[i];
-        h.push_back(sign_message(key_, m, seq));  // what it would have sent; kept, re-sent later
+        h.push_back(SignedStateMessage{m, seq, signer_.tag(m, seq)});  // what it would have sent; kept, re-sent later
         if (static_cast<int>(h.size()) > replay_lag_steps_) {
           out_[i] = h.front();
           h.pop_front();

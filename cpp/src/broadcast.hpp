@@ -43,6 +43,7 @@ class Broadcaster {
  private:
   const SimConfig& cfg_;
   SwarmKey key_, wrong_key_;
+  KeyedMac signer_{key_};  ///< key_'s HMAC schedule (honest messages; build() is serial)
   std::shared_ptr<const std::set<int>> roster_;
   std::vector<TransceiverFault> fault_;
   std::vector<Adversary> adversary_;

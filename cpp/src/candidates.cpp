@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "uvswarm/check.hpp"
 
@@ -66,13 +67,30 @@ void generate_candidates(const DroneState& s, const KinematicLimits& lim, double
   }
 }
 
+namespace {
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+}  // namespace
+
 void turn_rate_profile(double omega0_radps, double omega_target_radps, double d_omega_radps,
                        int n_steps, int n_turn_steps, double* w_out) {
   double w = omega0_radps;
-  for (int k = 0; k < n_steps; ++k) {
+  // Two runs with a fixed target (the turn, then straight): once a step leaves w unchanged
+  // bit for bit, w is a fixed point of the step and the rest of the run is w (issue 10: the
+  // same values without iterating; the profile is recomputed for every candidate).
+  for (int k = 0; k < n_steps;) {
     const double target = k < n_turn_steps ? omega_target_radps : 0.0;
-    w += std::clamp(target - w, -d_omega_radps, d_omega_radps);
-    w_out[k] = w;
+    const int end = k < n_turn_steps ? std::min(n_turn_steps, n_steps) : n_steps;
+    for (; k < end; ++k) {
+      const double next = w + std::clamp(target - w, -d_omega_radps, d_omega_radps);
+      w_out[k] = next;
+      const bool fixed = same_bits(next, w);
+      w = next;
+      if (fixed) {
+        std::fill(w_out + k + 1, w_out + end, w);
+        k = end;
+        break;
+      }
+    }
   }
 }
 
@@ -106,8 +124,13 @@ void rollout_profile(const DroneState& s, double v_mps, const double* w, double 
   Vec2 p = s.p_m;
   double th = s.heading_rad;
   if (p_out) p_out[0] = p;
+  // the straight tail repeats the same angle bit for bit: its unit vector is reused (issue 10)
+  double arg_prev = 0.0;
+  Vec2 u(0.0, 0.0);
   for (int k = 0; k < n_steps; ++k) {
-    const Vec2 u(std::cos(th + 0.5 * w[k] * dt_s), std::sin(th + 0.5 * w[k] * dt_s));
+    const double arg = th + 0.5 * w[k] * dt_s;
+    if (k == 0 || !same_bits(arg, arg_prev)) u = Vec2(std::cos(arg), std::sin(arg));
+    arg_prev = arg;
     p += (v_mps * dt_s) * u;
     th += w[k] * dt_s;
     if (p_out) p_out[k + 1] = p;
@@ -117,7 +140,7 @@ void rollout_profile(const DroneState& s, double v_mps, const double* w, double 
 
 void rollout_candidate(const DroneState& s, const Candidate& c, const CandidateParams& p,
                        Vec2* p_out) {
-  std::vector<double> w;
+  thread_local std::vector<double> w;  // scratch: no allocation per roll-out (issue 10)
   candidate_profile(c, p, w);
   rollout_profile(s, c.v_mps, w.data(), p.rollout_dt_s, p.n_steps(), p_out, nullptr);
 }

@@ -57,16 +57,25 @@ std::vector<std::uint8_t> intent_extension(const StateMessage& msg) {
   return b;
 }
 
+std::size_t signed_bytes(const StateMessage& msg, std::uint64_t seq, std::uint8_t* out) {
+  const auto base = canonical_payload(msg, seq);
+  std::memcpy(out, base.data(), kPayloadBytes);
+  if (!msg.has_intent) return kPayloadBytes;
+  const std::vector<std::uint8_t> ext = intent_extension(msg);
+  std::memcpy(out + kPayloadBytes, ext.data(), kIntentBytes);
+  return kPayloadBytes + kIntentBytes;
+}
+
+void check_swarm_key(const SwarmKey& key) { check_key(key); }
+
 Mac compute_mac(const SwarmKey& key, const StateMessage& msg, std::uint64_t seq) {
   check_key(key);
-  const auto base = canonical_payload(msg, seq);
-  std::vector<std::uint8_t> payload(base.begin(), base.end());
-  const std::vector<std::uint8_t> ext = intent_extension(msg);
-  payload.insert(payload.end(), ext.begin(), ext.end());
+  std::uint8_t payload[kSignedBytesMax];
+  const std::size_t n = signed_bytes(msg, seq, payload);
   Mac mac{};
   unsigned int len = 0;
   const unsigned char* ok = HMAC(EVP_sha256(), key.data(), static_cast<int>(key.size()),
-                                 payload.data(), payload.size(), mac.data(), &len);
+                                 payload, n, mac.data(), &len);
   UVSWARM_CHECK_DOMAIN(ok != nullptr && len == kMacBytes, "HMAC-SHA256 failed (OpenSSL)");
   return mac;
 }
@@ -91,8 +100,7 @@ MessageVerifier::MessageVerifier(SwarmKey key, const std::vector<int>& roster)
                       std::make_shared<const std::set<int>>(roster.begin(), roster.end())) {}
 
 MessageVerifier::MessageVerifier(SwarmKey key, std::shared_ptr<const std::set<int>> roster)
-    : key_(std::move(key)), roster_(std::move(roster)) {
-  check_key(key_);
+    : mac_(key), roster_(std::move(roster)) {
   UVSWARM_CHECK(roster_ != nullptr, "roster must not be null");
 }
 
@@ -101,7 +109,7 @@ AuthResult MessageVerifier::verify(const SignedStateMessage& m) {
     ++counts_.unknown_sender;
     return AuthResult::UnknownSender;
   }
-  const Mac expect = compute_mac(key_, m.msg, m.seq);
+  const Mac expect = mac_.tag(m.msg, m.seq);
   if (CRYPTO_memcmp(expect.data(), m.mac.data(), kMacBytes) != 0) {
     ++counts_.bad_mac;
     return AuthResult::BadMac;

@@ -34,7 +34,21 @@ double chi2_gate(int dof, double prob) {
   UVSWARM_CHECK(dof >= 1, "dof = " << dof << " (allowed: >= 1)");
   check_range("gate_prob", prob, 0.0, 1.0, true, false);
   if (prob >= 1.0) return std::numeric_limits<double>::infinity();
-  return boost::math::quantile(boost::math::chi_squared(double(dof)), prob);
+  // The quantile is an iterative inverse (a few µs) and every state message asks for the same
+  // one or two: a per-thread memo of the last few (dof, prob) pairs returns the same double.
+  struct Memo {
+    int dof = 0;
+    double prob = -1.0, gate = 0.0;
+  };
+  constexpr int kMemo = 4;
+  thread_local Memo memo[kMemo];
+  thread_local int next = 0;
+  for (const Memo& m : memo)
+    if (m.dof == dof && m.prob == prob) return m.gate;
+  const double gate = boost::math::quantile(boost::math::chi_squared(double(dof)), prob);
+  memo[next] = Memo{dof, prob, gate};
+  next = (next + 1) % kMemo;
+  return gate;
 }
 
 double state_message_nis(const Eigen::Matrix<double, 6, 1>& x, const Eigen::Matrix<double, 6, 6>& P,

@@ -93,12 +93,17 @@ static inline void check_vec(const char* field, const Vec2& v) {
 
 /// A 2x2 covariance must be finite, symmetric and positive semi-definite (a negative one would
 /// otherwise be clamped to a zero uncertainty radius without notice).
-static void check_cov(const char* field, const Mat2& c) {
+/// Tolerance 1e-9 (1 + max |c_ij|); inline, the message out of line: the planner checks every
+/// prediction sample of every neighbour (issue 10).
+static inline bool cov_ok(const Mat2& c) {
   const double scale = 1.0 + c.cwiseAbs().maxCoeff();
   const double tol = 1e-9 * scale;
-  const bool ok = c.allFinite() && std::abs(c(0, 1) - c(1, 0)) <= tol && c(0, 0) >= -tol &&
-                  c(1, 1) >= -tol && c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0) >= -tol * scale;
-  UVSWARM_CHECK(ok, field << " = [[" << c(0, 0) << ", " << c(0, 1) << "], [" << c(1, 0) << ", "
+  return c.allFinite() && std::abs(c(0, 1) - c(1, 0)) <= tol && c(0, 0) >= -tol &&
+         c(1, 1) >= -tol && c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0) >= -tol * scale;
+}
+
+[[gnu::noinline, gnu::cold]] static void cov_error(const char* field, const Mat2& c) {
+  UVSWARM_CHECK(false, field << " = [[" << c(0, 0) << ", " << c(0, 1) << "], [" << c(1, 0) << ", "
                           << c(1, 1) << "]] (allowed: finite, symmetric, positive semi-definite)");
 }
 
@@ -120,7 +125,7 @@ void validate_plan_input(const PlanInput& in) {
       check_vec("neighbour.v_mps", n.v_mps);
       check_vec("neighbour.a_mps2", n.a_mps2);
       check_nonnegative("neighbour.radius_m", n.radius_m);
-      check_cov("neighbour.pos_cov_m2", n.pos_cov_m2);
+      if (!cov_ok(n.pos_cov_m2)) cov_error("neighbour.pos_cov_m2", n.pos_cov_m2);
       const PredictedTrajectory& tr = n.prediction;
       if (!tr.mean_m.empty()) {
         check_finite("neighbour.prediction.t0_s", tr.t0_s);
@@ -130,7 +135,8 @@ void validate_plan_input(const PlanInput& in) {
                       "neighbour.prediction.cov_m2 size " << tr.cov_m2.size()
                                                           << " (allowed: 0 or " << tr.mean_m.size()
                                                           << ")");
-        for (const Mat2& c : tr.cov_m2) check_cov("neighbour.prediction.cov_m2", c);
+        for (const Mat2& c : tr.cov_m2)
+          if (!cov_ok(c)) cov_error("neighbour.prediction.cov_m2", c);
       }
     }
   }

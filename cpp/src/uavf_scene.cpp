@@ -235,11 +235,18 @@ void horizon_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
   const BoundingCircle bc = bounding_circle(path, ra);
   t_all = t_nc = HUGE_VAL;
   const std::size_t n = sc.nb_paths.size();
-  SampledPath ext;  // the roll-out continued straight at its last chord (non-cooperative check)
+  // the roll-out continued straight at its last chord (non-cooperative check), built once per
+  // roll-out: a longer extension has the same prefix and analytic_contact stops at the
+  // shorter path, so every partner sees the same samples (issue 10: it was rebuilt per partner)
+  thread_local SampledPath ext;
+  bool ext_built = false;
   for (std::size_t j = 0; j < n; ++j) {
     const bool coop = sc.nb_coop[j] != 0;
     if (!coop && sc.nb_paths[j].p_m.size() > path.p_m.size()) {
-      extend_straight(path, sc.nb_paths[j].p_m.size(), ext);
+      if (!ext_built || ext.p_m.size() < sc.nb_paths[j].p_m.size()) {
+        extend_straight(path, sc.nb_paths[j].p_m.size(), ext);
+        ext_built = true;
+      }
       const double t = analytic_contact(ext, ra + sc.nb_radius[j], sc.nb_paths[j], sc.nb_extra[j],
                                         HUGE_VAL);
       t_nc = std::min(t_nc, t);

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "uvswarm/fence.hpp"
+#include "uvswarm/keyed_mac.hpp"
 
 namespace uvswarm {
 
@@ -56,6 +57,13 @@ std::vector<std::uint8_t> intent_extension(const StateMessage& msg);
 /// HMAC-SHA256(key, canonical_payload(msg, seq) || intent_extension(msg)). Throws std::invalid_argument for a key
 /// shorter than 16 or longer than 1024 bytes.
 Mac compute_mac(const SwarmKey& key, const StateMessage& msg, std::uint64_t seq);
+/// Largest number of bytes a tag covers (payload + intent extension).
+constexpr std::size_t kSignedBytesMax = kPayloadBytes + kIntentBytes;
+/// The bytes the tag covers (canonical payload, then the intent extension if any) into out
+/// (kSignedBytesMax bytes); returns their number.
+std::size_t signed_bytes(const StateMessage& msg, std::uint64_t seq, std::uint8_t* out);
+/// Throws std::invalid_argument unless the key has [16, 1024] bytes.
+void check_swarm_key(const SwarmKey& key);
 SignedStateMessage sign_message(const SwarmKey& key, const StateMessage& msg, std::uint64_t seq);
 /// The simulator's per-swarm key: SHA-256("uvswarm swarm key v1" || seed, little-endian).
 /// Deterministic for reproducible runs; a deployment provisions a random key out of band.
@@ -88,7 +96,7 @@ class MessageVerifier {
     std::uint64_t seen = 0;  ///< bit i: newest - i already accepted
     bool any = false;
   };
-  SwarmKey key_;
+  KeyedMac mac_;  ///< the key's HMAC schedule, computed once (issue 10)
   std::shared_ptr<const std::set<int>> roster_;
   std::map<int, Window> windows_;
   AuthCounts counts_;
