@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "check_test.hpp"
+#include "uvswarm/keyed_mac.hpp"
 #include "uvswarm/message_auth.hpp"
 #include "uvswarm/message_gate.hpp"
 #include "uvswarm/track_manager.hpp"
@@ -46,6 +47,47 @@ void test_mac_covers_every_field() {
     EXPECT_TRUE(compute_mac(key, x, 9) != base);
   }
   EXPECT_THROWS(MessageVerifier(SwarmKey(8, 0), {1}), std::invalid_argument);
+}
+
+/// KeyedMac (the key schedule computed once, issue 10) gives compute_mac's bytes: with and
+/// without the intent extension, after other tags, in copies and moved-from-and-assigned ones,
+/// for several key lengths; the chi-square memo returns the quantile of every (dof, prob).
+void test_keyed_mac_equals_compute_mac() {
+  for (std::size_t key_len : {16u, 32u, 100u, 1024u}) {
+    SwarmKey key(key_len);
+    for (std::size_t i = 0; i < key_len; ++i) key[i] = std::uint8_t(7 * i + key_len);
+    KeyedMac km(key);
+    for (int r = 0; r < 20; ++r) {
+      StateMessage m;
+      m.sender_id = r;
+      m.timestamp_s = 0.1 * r;
+      m.p_m = Vec2(r, -r * 1.5);
+      m.v_mps = Vec2(0.5 * r, 2.0);
+      m.a_mps2 = Vec2(-0.25 * r, 1e-3);
+      m.has_intent = r % 2 == 1;
+      m.heading_rad = 0.01 * r;
+      m.intent.v_mps = 3.0 + r;
+      m.intent.turn_s = 0.5;
+      m.leaving = r == 7;
+      const Mac ref = compute_mac(key, m, std::uint64_t(r) * 977 + 1);
+      EXPECT_TRUE(km.tag(m, std::uint64_t(r) * 977 + 1) == ref);
+      KeyedMac copy(km);
+      EXPECT_TRUE(copy.tag(m, std::uint64_t(r) * 977 + 1) == ref);
+      KeyedMac moved(std::move(copy));
+      EXPECT_TRUE(moved.tag(m, std::uint64_t(r) * 977 + 1) == ref);
+      copy = km;
+      EXPECT_TRUE(copy.tag(m, std::uint64_t(r) * 977 + 1) == ref);
+    }
+  }
+  EXPECT_THROWS(KeyedMac(SwarmKey(15)), std::invalid_argument);
+  // quantiles at 0.9 and 0.999 for 1..6 dof (scipy.stats.chi2.ppf), asked more times and in
+  // more pairs than the memo holds
+  const double q[6][2] = {{2.705543, 10.827566}, {4.605170, 13.815511}, {6.251389, 16.266236},
+                          {7.779440, 18.466827}, {9.236357, 20.515006}, {10.644641, 22.457744}};
+  for (int rep = 0; rep < 3; ++rep)
+    for (int dof = 1; dof <= 6; ++dof)
+      for (int i = 0; i < 2; ++i)
+        EXPECT_NEAR(chi2_gate(dof, i ? 0.999 : 0.9), q[dof - 1][i], 1e-5);
 }
 
 void test_replay_window() {
@@ -111,6 +153,7 @@ void test_track_manager_attacks() {
 int main() {
   test_chi2_closed_forms();
   test_mac_covers_every_field();
+  test_keyed_mac_equals_compute_mac();
   test_replay_window();
   test_track_manager_attacks();
   return uvswarm_test::report("test_message_integrity");
