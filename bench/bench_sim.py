@@ -79,13 +79,21 @@ def rss_kb() -> int:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") // 1024
 
 
+def cpu_s() -> float:
+    """User + system CPU seconds of this process so far (every thread)."""
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
 def run_uavf(case: Dict[str, Any]) -> Dict[str, Any]:
     sc = scenario_for(case)
     ran, opt = effective_scenario(sc, "uavf", {"record_prediction_errors": False,
                                                "profile_phases": case["profile"]})
     cfg = scenario_config(ran, "uavf", 1, case["threads"], **opt)
     rss0 = rss_kb()
+    cpu0 = cpu_s()
     raw = _core.run_simulation(cfg)
+    cpu = cpu_s() - cpu0
     steps = len(raw["t_s"]) - 1
     ds = case["n"] * max(steps, 1)
     arrived = np.isfinite(np.asarray(raw["arrived_s"], dtype=float))
@@ -94,6 +102,10 @@ def run_uavf(case: Dict[str, Any]) -> Dict[str, Any]:
         "steps": steps,
         "wall_s": raw["wall_time_s"],
         "us_per_drone_step": 1e6 * raw["wall_time_s"] / ds,
+        # CPU time of the process (all threads) over the run: on a shared machine the robust
+        # figure for 1 thread (wall time includes preemption); setup and recording included
+        "cpu_s": cpu,
+        "cpu_us_per_drone_step": 1e6 * cpu / ds,
         "ms_per_step": 1e3 * raw["wall_time_s"] / max(steps, 1),
         "collisions": int(sum(1 for k in kinds if k in ("collision", 3))),
         "arrived": int(arrived.sum()),
@@ -104,6 +116,11 @@ def run_uavf(case: Dict[str, Any]) -> Dict[str, Any]:
     if case["profile"]:
         c = raw["counters"]
         out["phase_us_per_drone_step"] = {p: c[f"prof_ns_{p}"] / 1e3 / ds for p in PHASES}
+        # the phase timers read wall time: scaled by CPU / wall of the run, an estimate of
+        # the CPU time per phase when the preemption is spread evenly over the phases
+        f = cpu / raw["wall_time_s"] if raw["wall_time_s"] > 0 else 1.0
+        out["phase_cpu_us_per_drone_step_est"] = {
+            p: f * v for p, v in out["phase_us_per_drone_step"].items()}
     return out
 
 
@@ -190,6 +207,7 @@ def main() -> None:
         rows.append(row)
         print(f"{case['planner']:5s} {case['field']:11s} N={case['n']:6d} area={case.get('area', 0):5.0f} "  # noqa: T201
               f"threads={case['threads']}: {row['us_per_drone_step']:9.1f} us/drone-step "
+              f"(cpu {row.get('cpu_us_per_drone_step', float('nan')):9.1f}) "
               f"(neighbours {row['mean_neighbours_r3']:.1f}, load {row['load_average_1_5_15'][0]:.2f})")
 
     for area in args.areas:
@@ -233,9 +251,11 @@ def summarise(rows: List[Dict[str, Any]]) -> Dict[str, Any]:
             s["rvo2_us_per_agent_step"] = r["us_per_drone_step"]
         elif r["profile"] or r["threads"] != 1:
             s[f"uavf_us_per_drone_step_{r['threads']}t"] = r["us_per_drone_step"]
+            s[f"uavf_cpu_us_per_drone_step_{r['threads']}t"] = r.get("cpu_us_per_drone_step")
             s[f"load_{r['threads']}t"] = r["load_average_1_5_15"][0]
             if "phase_us_per_drone_step" in r:
                 s["uavf_phase_us_per_drone_step"] = r["phase_us_per_drone_step"]
+                s["uavf_phase_cpu_us_per_drone_step_est"] = r["phase_cpu_us_per_drone_step_est"]
                 s["peak_rss_mb"] = r["peak_rss_mb"]
                 s["bytes_per_drone"] = r["bytes_per_drone"]
     for s in out.values():
@@ -244,6 +264,9 @@ def summarise(rows: List[Dict[str, Any]]) -> Dict[str, Any]:
             s["speedup_2t"] = one / two
         if one and s.get("rvo2_us_per_agent_step"):
             s["uavf_over_rvo2"] = one / s["rvo2_us_per_agent_step"]
+        cpu1 = s.get("uavf_cpu_us_per_drone_step_1t")
+        if cpu1 and s.get("rvo2_us_per_agent_step"):  # RVO2's timer is wall time of do_step
+            s["uavf_cpu_over_rvo2"] = cpu1 / s["rvo2_us_per_agent_step"]
     return out
 
 

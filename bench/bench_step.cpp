@@ -2,7 +2,8 @@
 // area per drone, stepped for a few steps with the per-phase timers on; prints microseconds
 // per drone-step per phase. A target for perf (the module is stripped, this executable is not):
 //   cmake -DUVSWARM_BUILD_BENCH=ON ... && perf record ./build/.../bench_step 1000 20 400 1
-// Arguments: N steps area_per_drone_m2 threads (defaults 1000 20 400 1).
+// Arguments: N steps area_per_drone_m2 threads predictor (defaults 1000 20 400 1 intent: the
+// predictor every Python entry point passes, simulate.DEFAULT_PREDICTOR; its tracks are IMM).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,11 +18,13 @@ int main(int argc, char** argv) {
   const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
   const double area = argc > 3 ? std::atof(argv[3]) : 400.0;
   const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
+  const char* predictor = argc > 5 ? argv[5] : "intent";
   const double side = std::sqrt(n * area);
   std::mt19937_64 rng(static_cast<unsigned long>(n));
   std::uniform_real_distribution<double> u(0.0, side);
   SimConfig c;
   c.planner = "uavf";
+  c.predictor = predictor;
   c.t_max_s = steps * c.dt_s;
   c.threads = threads;
   c.record_prediction_errors = false;
@@ -41,8 +44,8 @@ int main(int argc, char** argv) {
   }
   const SimResult r = run_simulation(c);
   const double ds = double(n) * double(steps);
-  std::printf("N=%d steps=%d area=%.0f threads=%d: %.1f us/drone-step wall\n", n, steps, area,
-              threads, 1e6 * r.wall_time_s / ds);
+  std::printf("N=%d steps=%d area=%.0f threads=%d predictor=%s: %.1f us/drone-step wall\n", n,
+              steps, area, threads, predictor, 1e6 * r.wall_time_s / ds);
   for (const auto& kv : r.counters)
     if (kv.first.rfind("prof_ns_", 0) == 0)
       std::printf("  %-12s %8.1f us\n", kv.first.c_str() + 8, 1e-3 * double(kv.second) / ds);

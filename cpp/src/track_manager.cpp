@@ -285,10 +285,10 @@ struct TrackManager::Impl {
     History& h = tm.history_[id];
     const TrackEstimate& cur = it->second;
     if (m.t_s >= cur.t_s) {
-      Buffered b = m;
-      b.post = apply(cur, m, tm.params_);  // may throw: nothing committed yet
-      h.entries.push_back(b);
-      it->second = b.post;
+      TrackEstimate post = apply(cur, m, tm.params_);  // may throw: nothing committed yet
+      h.entries.push_back(m);  // one copy of m, then its estimate (issue 10)
+      h.entries.back().post = post;
+      it->second = std::move(post);
     } else if (m.t_s >= cur.t_s - tm.params_.max_msg_age_s && m.t_s >= h.anchor.t_s) {
       reprocess(tm, h, it->second, m);
     } else {

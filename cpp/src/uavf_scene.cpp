@@ -19,9 +19,13 @@ double max_sigma_radius(const Mat2& c) {
 
 using uavf_detail::max_sigma_radius;
 
-void resample_neighbour(const NeighbourTrack& nb, double t_now_s, double dt_s, int K,
-                        double sigma_scale, std::vector<Vec2>& p_out,
-                        std::vector<double>& extra_out) {
+namespace {
+
+/// resample_neighbour; with_extra false leaves the prediction-sample sigma radii out of
+/// extra_out (sized, values unspecified): build_scene overwrites them for every partner but
+/// the close UV-only ones (issue 10: two square roots per sample saved).
+void resample(const NeighbourTrack& nb, double t_now_s, double dt_s, int K, double sigma_scale,
+              bool with_extra, std::vector<Vec2>& p_out, std::vector<double>& extra_out) {
   p_out.resize(std::size_t(K + 1));
   extra_out.resize(std::size_t(K + 1));
   const PredictedTrajectory& tr = nb.prediction;
@@ -56,8 +60,18 @@ void resample_neighbour(const NeighbourTrack& nb, double t_now_s, double dt_s, i
       }
       idx = std::size_t(std::clamp<long>(std::lround((t - tr.t0_s) / tr.dt_s), 0, long(n) - 1));
     }
-    extra_out[std::size_t(k)] = sigma_scale * (tr.cov_m2.empty() ? sigma0 : tr.sigma_radius_m(idx));
+    if (with_extra)
+      extra_out[std::size_t(k)] =
+          sigma_scale * (tr.cov_m2.empty() ? sigma0 : tr.sigma_radius_m(idx));
   }
+}
+
+}  // namespace
+
+void resample_neighbour(const NeighbourTrack& nb, double t_now_s, double dt_s, int K,
+                        double sigma_scale, std::vector<Vec2>& p_out,
+                        std::vector<double>& extra_out) {
+  resample(nb, t_now_s, dt_s, K, sigma_scale, true, p_out, extra_out);
 }
 
 namespace uavf_detail {
@@ -157,9 +171,10 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
                  Scene& sc) {
   const HistogramParams& hp = P.hist;
   sc.H.assign(std::size_t(hp.n_sectors), 0.0);
-  std::vector<double> one(std::size_t(hp.n_sectors), 0.0);
-  std::vector<Vec2> pts;
-  std::vector<double> extra;
+  thread_local std::vector<double> one;  // scratch reused between decisions (issue 10)
+  thread_local std::vector<Vec2> pts;
+  thread_local std::vector<double> extra;
+  one.assign(std::size_t(hp.n_sectors), 0.0);
   const int K = P.cand.n_steps();
   const double dt = P.cand.rollout_dt_s, ra = in.radius_m + hp.safety_margin_m;
   const std::size_t n_nb = in.neighbours ? in.neighbours->size() : 0;
@@ -181,7 +196,8 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
     // noncoop_horizon_s (>= the horizon), §5.12.
     const bool hard_nc = !coop && (nb.p_m - in.self.p_m).norm() <= P.brake.noncoop_range_m;
     const int K_nb = hard_nc ? std::max(K, int(std::lround(P.brake.noncoop_horizon_s / dt))) : K;
-    resample_neighbour(nb, in.t_s, dt, K_nb, P.sigma_scale, pts, extra);
+    // the sample sigmas enter only the hard check of a close UV-only track (below)
+    resample(nb, in.t_s, dt, K_nb, P.sigma_scale, hard_nc, pts, extra);
     const double sp = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);
     if (coop) {  // a cooperative neighbour's manoeuvres are bounded by its braking tube (hard
                  // check); its soft look-ahead uses the estimate's error, not process noise
