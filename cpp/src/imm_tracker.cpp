@@ -78,13 +78,26 @@ void turn_track_update_state(ImmState& s, const Eigen::Vector4d& z, const Eigen:
 
 PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerParams& p,
                                           double t0_s, double horizon_s, double dt_s) {
+  PredictedTrajectory tr;
+  turn_track_trajectory_into(s, p, t0_s, horizon_s, dt_s, tr);
+  return tr;
+}
+
+void turn_track_trajectory_into(const ImmState& s, const TrackManagerParams& p, double t0_s,
+                                double horizon_s, double dt_s, PredictedTrajectory& tr) {
   const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // validated, capped
   const std::vector<ModeModel> modes = modes_of(p);
   const std::size_t M = modes.size();
   const double tau_a = p.horizon_tau_acc_s > 0.0 ? p.horizon_tau_acc_s : HUGE_VAL;
   const double f_a = decay(dt_s, p.horizon_tau_acc_s), f_w = decay(dt_s, p.horizon_tau_omega_s);
-  std::vector<std::vector<Vec2>> mean(M);
-  std::vector<std::vector<Mat2>> cov(M);
+  // per-mode samples: per-thread scratch, every entry rewritten below (issue 10)
+  thread_local std::vector<std::vector<Vec2>> mean, vel;
+  thread_local std::vector<std::vector<Mat2>> cov;
+  if (mean.size() < M) {
+    mean.resize(M);
+    cov.resize(M);
+    vel.resize(M);
+  }
   for (std::size_t j = 0; j < M; ++j) {
     const ModeModel& m = modes[j];
     if (m.kind == ModeKind::CA) {  // linear: closed form, no sigma points
@@ -99,7 +112,6 @@ PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerP
       }
       continue;
     }
-    std::vector<Vec2> vel;
     unscented_position_horizon<7>(
         s.x[j], s.P[j],
         [&](const Vec7& x, double dt) {
@@ -109,15 +121,14 @@ PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerP
           return y;
         },
         dt_s, n,
-        SigmaPointParams{}, mean[j], cov[j], &vel);
+        SigmaPointParams{}, mean[j], cov[j], &vel[j]);
     for (std::size_t k = 1; k < n; ++k) {  // white jerk + turn-rate noise, closed form
       const double t = dt_s * double(k), t5 = std::pow(t, 5) / 20.0;
-      const Vec2 v = vel[k];
+      const Vec2 v = vel[j][k];
       cov[j][k] += m.q_jerk * t5 * Mat2::Identity() + m.q_omega * t5 * Vec2(-v.y(), v.x()) *
                                                           Vec2(-v.y(), v.x()).transpose();
     }
   }
-  PredictedTrajectory tr;
   tr.t0_s = t0_s;
   tr.dt_s = dt_s;
   tr.mean_m.resize(n);
@@ -137,7 +148,6 @@ PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerP
     tr.mean_m[k] = mk;
     tr.cov_m2[k] = ck;
   }
-  return tr;
 }
 
 }  // namespace uvswarm

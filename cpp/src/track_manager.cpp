@@ -522,7 +522,7 @@ void TrackManager::predict_trajectory_into(int id, double t_s, double horizon_s,
   const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // capped: no bad_alloc
   const TrackEstimate e = estimate(id, t_s);
   if (!e.turn.empty()) {
-    out = turn_track_trajectory(e.turn, params_, t_s, horizon_s, dt_s);
+    turn_track_trajectory_into(e.turn, params_, t_s, horizon_s, dt_s, out);
     return;
   }
   out.t0_s = t_s;

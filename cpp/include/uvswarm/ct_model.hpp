@@ -32,7 +32,9 @@ struct TurnIntegrals {
   Vec2 S2(const Vec2& u) const { return Vec2(c2 * u.x() - s2 * u.y(), s2 * u.x() + c2 * u.y()); }
 };
 
-inline TurnIntegrals turn_integrals(double omega_radps, double T_s) {
+/// turn_integrals with sin(omega T) and cos(omega T) supplied by a caller that needs them too
+/// (the IMM's CT flow rotates by the same angle: one evaluation instead of two, issue 10).
+inline TurnIntegrals turn_integrals(double omega_radps, double T_s, double sin_th, double cos_th) {
   const double th = omega_radps * T_s, T = T_s, T2 = T * T;
   TurnIntegrals r;
   if (std::abs(th) < 1e-3) {
@@ -42,13 +44,19 @@ inline TurnIntegrals turn_integrals(double omega_radps, double T_s) {
     r.c2 = T2 * (0.5 - t2 / 8.0 + t4 / 144.0);
     r.s2 = T2 * th * (1.0 / 3.0 - t2 / 30.0 + t4 / 840.0);
   } else {
-    const double w = omega_radps, s = std::sin(th), c = std::cos(th);
+    const double w = omega_radps, s = sin_th, c = cos_th;
     r.c1 = s / w;
     r.s1 = (1.0 - c) / w;
     r.c2 = T * s / w + (c - 1.0) / (w * w);
     r.s2 = -T * c / w + s / (w * w);
   }
   return r;
+}
+
+inline TurnIntegrals turn_integrals(double omega_radps, double T_s) {
+  const double th = omega_radps * T_s;
+  if (std::abs(th) < 1e-3) return turn_integrals(omega_radps, T_s, 0.0, 1.0);  // series branch
+  return turn_integrals(omega_radps, T_s, std::sin(th), std::cos(th));
 }
 
 /// UKF hooks for a state whose component H is an angle: wrapped residual, circular mean.

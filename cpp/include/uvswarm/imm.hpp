@@ -52,8 +52,8 @@ struct ModeModel {
       y.segment<2>(2) += T * a0;
       return y;
     }
-    const TurnIntegrals ti = turn_integrals(x(6), T);
     const double th = x(6) * T, c = std::cos(th), s = std::sin(th);
+    const TurnIntegrals ti = turn_integrals(x(6), T, s, c);
     const auto rot = [c, s](const Vec2& u) { return Vec2(c * u.x() - s * u.y(), s * u.x() + c * u.y()); };
     y.head<2>() += ti.S1(v0) + ti.S2(a0);
     y.segment<2>(2) = rot(v0 + T * a0);

@@ -28,5 +28,9 @@ void turn_track_update_state(ImmState& s, const Eigen::Vector4d& z, const Eigen:
 /// mu_k = mu Pi(dt)^k (moment matching).
 PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerParams& p,
                                           double t0_s, double horizon_s, double dt_s);
+/// Same into `out`, reusing its buffers and per-thread scratch (no allocation once warm,
+/// issue 10).
+void turn_track_trajectory_into(const ImmState& s, const TrackManagerParams& p, double t0_s,
+                                double horizon_s, double dt_s, PredictedTrajectory& out);
 
 }  // namespace uvswarm
