@@ -286,10 +286,10 @@ struct TrackManager::Impl {
     History& h = tm.history_[id];
     const TrackEstimate& cur = it->second;
     if (m.t_s >= cur.t_s) {
-      Buffered b = m;
-      b.post = apply(cur, m, tm.params_);  // may throw: nothing committed yet
-      h.entries.push_back(b);
-      it->second = b.post;
+      TrackEstimate post = apply(cur, m, tm.params_);  // may throw: nothing committed yet
+      h.entries.push_back(m);  // one copy of m, then its estimate (issue 10)
+      h.entries.back().post = post;
+      it->second = std::move(post);
     } else if (m.t_s >= cur.t_s - tm.params_.max_msg_age_s && m.t_s >= h.anchor.t_s) {
       reprocess(tm, h, it->second, m);
     } else {
@@ -532,7 +532,7 @@ void TrackManager::predict_trajectory_into(int id, double t_s, double horizon_s,
   const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // capped: no bad_alloc
   const TrackEstimate e = estimate(id, t_s);
   if (!e.turn.empty()) {
-    out = turn_track_trajectory(e.turn, horizon_params(id, t_s), t_s, horizon_s, dt_s);
+    turn_track_trajectory_into(e.turn, horizon_params(id, t_s), t_s, horizon_s, dt_s, out);
     return;
   }
   out.t0_s = t_s;
