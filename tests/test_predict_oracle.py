@@ -307,3 +307,22 @@ def test_imm_matches_filterpy_imm_estimator(kind):
     assert worst <= TOL, worst
     assert np.linalg.norm(cpp.x[:2] - p) < 3.0
     assert 0.0 < cpp.mu[1] < 1.0
+
+
+def test_imm_update_survives_underflow_of_every_weighted_likelihood():
+    """A mode with zero weight that explains the measurement far better than the weighted one:
+    every product mu_j L_j / L_max underflows (the likelihood ratio is e^-(>709)). Bayes' rule
+    still gives the weighted mode probability 1; the update used to raise "every mode has zero
+    probability" and abort the run (found with two drones started 1.2 m apart under loss and
+    latency, docs §5.15)."""
+    x0 = np.array([0.0, 0.0, 10.0, 0.0, 0.0, 0.0, 1.0])
+    P0 = np.eye(7) * 1e-6
+    cpp = core.Imm(x0, P0, [1.0, 0.0], [("ca", 1e-6, 1e-6), ("ct", 1e-6, 1e-6)])
+    cpp.predict(2.0, np.eye(2))  # no mixing: the CT mode keeps weight 0 and turns away
+    ct_pos = cpp.mode_x(1)[:2]
+    assert np.linalg.norm(ct_pos - cpp.mode_x(0)[:2]) > 3.0
+    cpp.update_position(ct_pos, np.eye(2) * 1e-6)  # NIS ~1e6: exactly where the zero-weight mode is
+    assert list(cpp.mu) == [1.0, 0.0]
+    assert np.all(np.isfinite(cpp.x)) and np.all(np.isfinite(cpp.P))
+    with pytest.raises(ValueError):  # NaN is still a failed filter, never silently absorbed
+        cpp.update_position(np.array([np.nan, 0.0]), np.eye(2))

@@ -48,6 +48,26 @@ void imm_predict(ImmState& s, const std::vector<ModeModel>& modes, const Eigen::
 
 namespace {
 
+/// Posterior mode probabilities mu_j ∝ mu_j L_j computed from log mu_j + log L_j (the fallback
+/// of imm_update_impl when the direct products underflow); writes them into `out`, stores it in
+/// `s` and returns log sum_j mu_j L_j. Throws only when no mode has a finite weight (NaN
+/// likelihoods or all mu_j = 0), which is a failed filter, not an underflow.
+double log_domain_mode_update(ImmState& s, ImmState& out, const std::vector<double>& ll) {
+  const std::size_t K = ll.size();
+  std::vector<double> lw(K);
+  double m = -HUGE_VAL;
+  for (std::size_t j = 0; j < K; ++j) {
+    lw[j] = s.mu[j] > 0.0 ? std::log(s.mu[j]) + ll[j] : -HUGE_VAL;
+    if (lw[j] > m) m = lw[j];
+  }
+  UVSWARM_CHECK_DOMAIN(std::isfinite(m), "IMM: every mode has zero probability");
+  double sum = 0.0;
+  for (std::size_t j = 0; j < K; ++j) sum += std::exp(lw[j] - m);
+  for (std::size_t j = 0; j < K; ++j) out.mu[j] = std::exp(lw[j] - m) / sum;
+  s = out;
+  return m + std::log(sum);
+}
+
 /// IMM measurement update with `model` (measurement_models.hpp: any model reading the first
 /// entries of the common state). Returns the log-likelihood log sum_j mu_j L_j.
 template <int M, class Meas>
@@ -68,10 +88,14 @@ double imm_update_impl(ImmState& s, const Eigen::Matrix<double, M, 1>& z,
   }
   double sum = 0.0;
   for (std::size_t j = 0; j < K; ++j) sum += s.mu[j] * std::exp(ll[j] - ll_max);
-  UVSWARM_CHECK_DOMAIN(sum > 0.0 && std::isfinite(sum), "IMM: every mode has zero probability");
-  for (std::size_t j = 0; j < K; ++j) out.mu[j] = s.mu[j] * std::exp(ll[j] - ll_max) / sum;
-  s = out;
-  return ll_max + std::log(sum);
+  if (sum > 0.0 && std::isfinite(sum)) {
+    for (std::size_t j = 0; j < K; ++j) out.mu[j] = s.mu[j] * std::exp(ll[j] - ll_max) / sum;
+    s = out;
+    return ll_max + std::log(sum);
+  }
+  // Every product mu_j L_j / L_max underflowed: the most likely mode had (almost) zero prior
+  // weight and the others are e^-709 less likely. Same posterior, in the log domain.
+  return log_domain_mode_update(s, out, ll);
 }
 
 }  // namespace
