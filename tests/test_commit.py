@@ -78,6 +78,8 @@ def test_smooth_ramped_plan_is_announced_with_its_ramp_and_flown_exactly():
     format) does not."""
     mem = core.PlannerMemory()
     pl = _planner(2)
+    # a lone drone is calm (§5.16): the calm cap would turn it at 0.3 rad/s with no ramp to see
+    pl.set_param("calm_omega_max_radps", 0.0)
     s, states, outs, ramp0 = _start(), [], [], None
     for k in range(30):
         out = pl.plan(_pin(k * DT, s), mem)

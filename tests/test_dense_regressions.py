@@ -72,3 +72,24 @@ def test_regression_no_phantom_of_arrived_drones(faults):
     25.3 s). Arriving drones now send an authenticated departure notice (docs §5.14)."""
     m = _run(builtins.get("circle_swap_16"), 1, **faults)
     assert m.collisions == 0 and m.all_arrived
+
+
+def test_regression_no_orbit_around_the_goal():
+    """Small safety campaign, crossing_00001_s0 (nominal links): after the merge of the calm cap,
+    drone 0 reached its goal's neighbourhood 40° off its bearing at the braking speed
+    sqrt(2|a_min|d) ≈ 7 m/s and orbited it 4-5 m away until t_max. The arrival turn rate
+    (docs §5.17) caps the preferred speed at arrival_omega_radps x the radius of the arc onto the
+    goal; with it off the same encounter times out."""
+    from uvswarm.campaign_run import task_id
+    from uvswarm.campaign_safety import safety_tasks
+    from uvswarm.campaign_spec import load_spec
+
+    task = next(t for t in safety_tasks(load_spec("safety_small"))
+                if task_id(t).startswith("crossing_00001_s0|uavf|seed=2813677940|"))
+    runs = {}
+    for omega in (1.0, 0.0):
+        r = simulate(task.scenario, "uavf", seed=task.seed, **dict(task.options),
+                     planner_params={"arrival_omega_radps": omega})
+        runs[omega] = compute_metrics(r)
+    assert runs[1.0].all_arrived and runs[1.0].collisions == 0
+    assert not runs[0.0].all_arrived

@@ -33,12 +33,26 @@ struct GoalRef {
   SmoothRef smooth;  ///< previous command, for the smoothness cost (§5.10)
 };
 
+/// Preferred speed of a decision (§5.4 with §5.17): the braking-limited approach speed, and at
+/// most arrival_omega_radps · r near the goal, r = d / (2 sin min(|e|, π/2)) the radius of the
+/// arc from the current pose through the goal (e: heading error to the goal).
+double decision_speed(const UavfParams& P, const PlanInput& in) {
+  const Vec2 to_goal = in.goal_m - in.self.p_m;
+  const double d_goal = to_goal.norm();
+  const double v = preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits);
+  if (!(P.arrival_omega_radps > 0.0) || d_goal <= P.goal_tolerance_m) return v;
+  const double e = std::abs(
+      wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - in.self.heading_rad));
+  const double s = std::sin(std::min(e, 0.5 * kPi));
+  if (!(s > 0.0)) return v;
+  const double v_turn = P.arrival_omega_radps * d_goal / (2.0 * s);
+  return std::clamp(std::min(v, v_turn), in.limits.v_min_mps, in.limits.v_max_mps);
+}
+
 GoalRef goal_ref(const UavfParams& P, const PlanInput& in, double goal_rot_rad) {
-  const double d_goal = (in.goal_m - in.self.p_m).norm();
   return {std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x()) +
               goal_rot_rad,
-          preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits),
-          SmoothRef{}};  // set by plan() from the planner memory
+          decision_speed(P, in), SmoothRef{}};  // smooth: set by plan() from the planner memory
 }
 
 /// B(c) of one candidate over its turn-rate profile (§5.4, §5.7) and whether its direction is
@@ -273,9 +287,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
       recovering ? cands.size()
                  : add_smooth_set(decision_profile(P.profile, in), in.self, in.limits, in.dt_s, P.cand,
                                   smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
-                                  preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m,
-                                                  in.limits),
-                                  cands);
+                                  decision_speed(P, in), cands);
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
   GoalRef g = goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : 0.0);

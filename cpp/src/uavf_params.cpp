@@ -39,6 +39,8 @@ const std::vector<Spec>& uavf_specs() {
       UAVF_PARAM("mu4", mu.mu4, 0, 1e3, false, "weight of sigma_d (direction change)"),
       UAVF_PARAM("v_cruise_mps", v_cruise_mps, 0, 100, false, "preferred speed [m/s]"),
       UAVF_PARAM("goal_tolerance_m", goal_tolerance_m, 1e-3, 100, false, "goal radius [m]"),
+      UAVF_PARAM("arrival_omega_radps", arrival_omega_radps, 0, 100, false,
+                 "speed near the goal <= this x radius of the arc onto it; 0 = off (docs 5.17)"),
       UAVF_PARAM("sigma_scale", sigma_scale, 0, 10, false, "k in k-sigma inflation"),
       UAVF_PARAM("emergency_ttc_s", emergency_ttc_s, 0, 30, false,
                  "EmergencyStop below this time to contact [s]"),
@@ -131,6 +133,7 @@ void UavfParams::validate() const {
   mu.validate();
   check_range("v_cruise_mps", v_cruise_mps, 0.0, 100.0);
   check_range("goal_tolerance_m", goal_tolerance_m, 0.0, 100.0, true, false);
+  check_range("arrival_omega_radps", arrival_omega_radps, 0.0, 100.0);
   check_range("sigma_scale", sigma_scale, 0.0, 10.0);
   check_range("emergency_ttc_s", emergency_ttc_s, 0.0, 30.0);
   check_range("deviation_growth_mps", deviation_growth_mps, 0.0, 10.0);

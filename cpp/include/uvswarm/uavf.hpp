@@ -24,6 +24,11 @@ struct UavfParams {
   CostWeights mu;
   double v_cruise_mps = 8.0;       ///< preferred cruise speed [m/s], [0, 100]
   double goal_tolerance_m = 1.0;   ///< goal reached within this distance [m], (0, 100]
+  /// Arrival turn rate [rad/s], [0, 100]; 0 = off (docs §5.17): the preferred speed is at most
+  /// arrival_omega_radps · r, with r = d_goal / (2 sin min(|e|, π/2)) the radius of the arc that
+  /// reaches a goal at distance d_goal and heading error e, so a drone abeam its goal slows
+  /// enough to turn onto it instead of orbiting it at the braking speed.
+  double arrival_omega_radps = 1.0;
   double sigma_scale = 2.0;        ///< neighbours inflated by sigma_scale·(1-sigma radius), [0, 10]
   double emergency_ttc_s = 1.0;    ///< fallback: EmergencyStop when even the safest braking
                                    ///< candidate collides within this time [s], [0, 30]
