@@ -43,6 +43,19 @@ def test_intent_prediction_exact_for_neighbours_flying_their_primitive():
     assert np.mean(e_ca[:, 4]) > 1e-3
 
 
+def _worst_intent_error(states, it, t0, dt, messages):
+    """Worst |predicted - flown| over messages at the periods in `messages` (stamped t0 + m dt)
+    and latencies of 0-2 periods; states holds the sender's state per period."""
+    worst = 0.0
+    for m in messages:
+        for lag in range(3):
+            tr = core.predict_along_intent(states[m].p_m, states[m].heading_rad, t0 + m * dt, it,
+                                           t0 + (m + lag) * dt, 3.0, dt)
+            flown = np.array([x.p_m for x in states[m + lag:m + lag + len(tr.mean_m)]])
+            worst = max(worst, float(np.max(np.linalg.norm(np.asarray(tr.mean_m) - flown, axis=1))))
+    return worst
+
+
 @pytest.mark.parametrize("v0,v_target,accel,w,turn", [(2.0, 8.0, 6.0, 1.5, 0.7),
                                                       (9.0, 0.0, 6.0, -0.9, 0.3),
                                                       (5.0, 5.0, 3.0, 0.0, 0.0)])
@@ -60,14 +73,7 @@ def test_intent_speed_plan_exact_for_a_sender_flying_it(v0, v_target, accel, w, 
             v = min(v_target, v + accel * dt) if v_target >= v else max(v_target, v - accel * dt)
         s = core.arc_step(s, v, w if j < round(turn / dt) else 0.0, dt)
         states.append(s)
-    worst = 0.0
-    for m in range(1, 8):
-        for lag in range(3):
-            tr = core.predict_along_intent(states[m].p_m, states[m].heading_rad, t_v + m * dt, it,
-                                           t_v + (m + lag) * dt, 3.0, dt)
-            flown = np.array([x.p_m for x in states[m + lag:m + lag + len(tr.mean_m)]])
-            worst = max(worst, float(np.max(np.linalg.norm(np.asarray(tr.mean_m) - flown, axis=1))))
-    assert worst < 1e-9
+    assert _worst_intent_error(states, it, t_v, dt, range(1, 8)) < 1e-9
 
 
 @pytest.mark.parametrize("w0,w,turn,alpha,v0,v_target,accel", [
@@ -91,14 +97,7 @@ def test_intent_ramped_turn_exact_for_a_sender_flying_it(w0, w, turn, alpha, v0,
         om += float(np.clip(target - om, -alpha * dt, alpha * dt))
         s = core.arc_step(s, v, om, dt)
         states.append(s)
-    worst = 0.0
-    for m in range(0, 8):
-        for lag in range(3):
-            tr = core.predict_along_intent(states[m].p_m, states[m].heading_rad, t0 + m * dt, it,
-                                           t0 + (m + lag) * dt, 3.0, dt)
-            flown = np.array([x.p_m for x in states[m + lag:m + lag + len(tr.mean_m)]])
-            worst = max(worst, float(np.max(np.linalg.norm(np.asarray(tr.mean_m) - flown, axis=1))))
-    assert worst < 1e-9
+    assert _worst_intent_error(states, it, t0, dt, range(0, 8)) < 1e-9
     step = core.Intent(t_s=t0, v_mps=v0, omega_radps=w, turn_s=turn, t_v_s=t0,
                        v_target_mps=v_target, accel_mps2=accel)
     tr = core.predict_along_intent(states[0].p_m, states[0].heading_rad, t0, step, t0, 3.0, dt)

@@ -42,9 +42,10 @@ std::vector<DroneState> fly_plan(DroneState s, const Intent& it, int n_turn, int
   return out;
 }
 
-/// Worst |predicted - flown| over messages at every step m <= 8 and latencies of 0..3 periods.
-double worst_plan_error(const DroneState& s0, const Intent& it, int n_turn, double dt) {
-  const auto truth = fly_plan(s0, it, n_turn, 80, dt);
+/// Worst |predicted - flown| of `truth` (one state per period) over messages at every step
+/// m <= 8 and latencies of 0..3 periods.
+double worst_error_over_messages(const std::vector<DroneState>& truth, const Intent& it,
+                                 double dt) {
   double worst = 0.0;
   for (int m = 0; m <= 8; ++m)
     for (int lag = 0; lag <= 3; ++lag) {
@@ -55,6 +56,11 @@ double worst_plan_error(const DroneState& s0, const Intent& it, int n_turn, doub
         worst = std::max(worst, (tr.mean_m[k] - truth[std::size_t(m + lag) + k].p_m).norm());
     }
   return worst;
+}
+
+/// worst_error_over_messages for a sender flying the step plan of fly_plan.
+double worst_plan_error(const DroneState& s0, const Intent& it, int n_turn, double dt) {
+  return worst_error_over_messages(fly_plan(s0, it, n_turn, 80, dt), it, dt);
 }
 
 /// The ramped sender (UAVF's smooth set, §5.13): its turn-rate profile is the planner's own
@@ -70,16 +76,7 @@ double worst_ramp_error(const DroneState& s0, const Intent& it, double dt) {
     s = arc_step(s, it.speed_at_period(k, dt), w[std::size_t(k)], dt);
     truth.push_back(s);
   }
-  double worst = 0.0;
-  for (int m = 0; m <= 8; ++m)
-    for (int lag = 0; lag <= 3; ++lag) {
-      const auto tr = predict_along_intent(truth[std::size_t(m)].p_m,
-                                           truth[std::size_t(m)].heading_rad, m * dt, it,
-                                           IntentParams{}, (m + lag) * dt, 3.0, dt);
-      for (std::size_t k = 0; k < tr.size(); ++k)
-        worst = std::max(worst, (tr.mean_m[k] - truth[std::size_t(m + lag) + k].p_m).norm());
-    }
-  return worst;
+  return worst_error_over_messages(truth, it, dt);
 }
 
 }  // namespace
