@@ -1,47 +1,21 @@
-"""Synthetic Result-like runs with closed-form trajectories (shared by the metrics, report,
+"""Synthetic uvswarm.result.Result runs with closed-form trajectories (shared by the metrics, report,
 plot, CLI and campaign tests), plus checks that the builders themselves are what they claim."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from uvswarm.result import Result
 from uvswarm.scenario import DroneSpec, Scenario
-
-
-@dataclass
-class FakeResult:
-    """The fields of the uvswarm.result.Result contract, nothing more."""
-
-    scenario: Scenario
-    planner: str
-    seed: int
-    t_s: np.ndarray
-    p_m: np.ndarray
-    heading_rad: np.ndarray
-    v_mps: np.ndarray
-    omega_radps: np.ndarray
-    threat: np.ndarray
-    status: np.ndarray
-    plan_time_us: np.ndarray
-    active: np.ndarray
-    arrived_s: np.ndarray
-    radius_m: np.ndarray
-    goal_m: np.ndarray
-    ids: np.ndarray
-    events: list[dict[str, Any]] = field(default_factory=list)
-    pred_err: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
-    pred_err_horizon: np.ndarray = field(default_factory=lambda: np.zeros((0, 5)))
-    wall_time_s: float = 0.0
 
 
 def assemble(p: np.ndarray, heading: np.ndarray, dt: float, arrive_idx: Sequence[int | None],
              radius: float = 0.5, planner: str = "uavf", seed: int = 0, name: str = "synthetic",
-             cooperative: Sequence[bool] | None = None) -> FakeResult:
-    """Builds a FakeResult from positions (T, N, 2) and headings (T, N). arrive_idx[i] = step at
+             cooperative: Sequence[bool] | None = None) -> Result:
+    """Builds a Result from positions (T, N, 2) and headings (T, N). arrive_idx[i] = step at
     which drone i arrives (active before it, inactive from it on) or None (never)."""
     T, N, _ = p.shape
     t = dt * np.arange(T)
@@ -60,7 +34,7 @@ def assemble(p: np.ndarray, heading: np.ndarray, dt: float, arrive_idx: Sequence
     v = np.zeros((T, N))
     v[1:] = np.linalg.norm(np.diff(p, axis=0), axis=-1) / dt
     rng = np.random.default_rng(seed)
-    return FakeResult(
+    return Result(
         scenario=sc, planner=planner, seed=seed, t_s=t, p_m=p, heading_rad=heading, v_mps=v,
         omega_radps=np.zeros((T, N)), threat=np.zeros((T, N), np.int8),
         status=np.zeros((T, N), np.int8),
@@ -81,7 +55,7 @@ def circle(center, r: float, omega: float, phase: float, T: int, dt: float):
 
 
 def crossing_pair(offset_m: float, speed: float = 5.0, T: int = 81, dt: float = 0.1,
-                  **kw) -> FakeResult:
+                  **kw) -> Result:
     """Drone 0 flies +x along y = 0, drone 1 flies -x along y = offset_m; they pass abeam at
     step (T-1)/2, where the centre distance is exactly offset_m (its minimum)."""
     half = (T - 1) / 2 * dt * speed
@@ -91,7 +65,7 @@ def crossing_pair(offset_m: float, speed: float = 5.0, T: int = 81, dt: float = 
     return assemble(p, h, dt, [None, None], **kw)
 
 
-def demo_result(planner: str = "uavf", seed: int = 0, name: str = "synthetic") -> FakeResult:
+def demo_result(planner: str = "uavf", seed: int = 0, name: str = "synthetic") -> Result:
     """Two drones (line + circle arc) arriving, with prediction errors filled in: for plots."""
     T, dt = 120, 0.1
     p0 = line((0.0, 0.0), 0.3, 8.0, T, dt)
@@ -135,7 +109,7 @@ FAKE_SPEED = {"uavf": 10.0, "vfh_star": 8.0, "vfh_plus": 9.0, "orca": 8.5}
 
 
 def fake_simulate(scenario: Scenario, planner: str = "uavf", seed: int = 0,
-                  threads: int = 1, **overrides: Any) -> FakeResult:
+                  threads: int = 1, **overrides: Any) -> Result:
     """A stand-in for uvswarm.simulate.simulate with closed-form behaviour: every drone flies
     the straight line to its goal at FAKE_SPEED[planner]·(1 + 0.01·seed) (vfh_plus adds a 1 m
     lateral wiggle), arriving at step ceil(L / (v dt)). No avoidance at all."""
@@ -167,7 +141,7 @@ def fake_simulate(scenario: Scenario, planner: str = "uavf", seed: int = 0,
     n = len(scenario.drones)
     rng = np.random.default_rng(seed)
     kk = 50
-    return FakeResult(
+    return Result(
         scenario=scenario, planner=planner, seed=seed, t_s=dt * np.arange(T), p_m=p,
         heading_rad=heading, v_mps=np.where(active, v, 0.0), omega_radps=np.zeros((T, n)),
         threat=np.zeros((T, n), np.int8), status=np.zeros((T, n), np.int8),
@@ -184,7 +158,7 @@ def fake_simulate(scenario: Scenario, planner: str = "uavf", seed: int = 0,
 
 
 def failing_simulate(scenario: Scenario, planner: str = "uavf", seed: int = 0,
-                     threads: int = 1, **overrides: Any) -> FakeResult:
+                     threads: int = 1, **overrides: Any) -> Result:
     """Like fake_simulate but raises for odd seeds (to test error handling)."""
     if seed % 2:
         raise RuntimeError(f"simulated failure for seed {seed}")
