@@ -145,3 +145,22 @@ def test_summary_counts_rates_percentiles_and_lists_failures():
     md = render_safety_markdown(s, {"name": "t"})
     assert md.index("`nominal`") < md.index("`lossy`")
     assert "8.3 % [1.5, 35.4]" in md and "timeout (0/2 arrived)" in md
+
+
+def test_summary_smoothness_mean_and_median_per_family_and_planner():
+    recs = []
+    for k, (turn, jerk) in enumerate([(0.1, 4.0), (0.2, 6.0), (0.6, 20.0)]):
+        r = _rec("head_on", "orca", "nominal", k, gap=1.0)
+        r["metrics"].update(turn_rate_rms_radps=turn, jerk_rms_mps3=jerk)
+        recs.append(r)
+    nan = _rec("head_on", "orca", "nominal", 3, gap=1.0)   # a run without motion: NaN RMS
+    nan["metrics"].update(turn_rate_rms_radps=float("nan"), jerk_rms_mps3=float("nan"))
+    recs.append(nan)
+    row = summarize(recs)["rows"][0]
+    assert math.isclose(row["turn_rate_rms_radps_mean"], 0.3)
+    assert math.isclose(row["jerk_rms_mps3_mean"], 10.0)
+    assert row["turn_rate_rms_radps_median"] == 0.2 and row["jerk_rms_mps3_median"] == 6.0
+    md = render_safety_markdown(summarize(recs), {"name": "t"})
+    assert "| head_on | orca | 4 | 0.300 (0.200) | 10.0 (6.0) |" in md
+    old = summarize([_rec("head_on", "uavf", "nominal", 0, gap=1.0)])["rows"][0]
+    assert old["turn_rate_rms_radps_mean"] is None   # records of older runs: n/a, no error

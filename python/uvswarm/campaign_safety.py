@@ -31,6 +31,8 @@ __all__ = ["SIZE_BINS", "render_safety_markdown", "run_safety", "summarize", "wi
 #: Drone-count bins of the circle-swap breakdown (inclusive bounds).
 SIZE_BINS = ((2, 8), (9, 16), (17, 32), (33, 64), (65, 128), (129, 512))
 Z95 = 1.959963984540054
+#: Smoothness metrics summarised per family and planner (issue 13: the fair comparison).
+SMOOTHNESS_FIELDS = ("turn_rate_rms_radps", "jerk_rms_mps3")
 
 
 def wilson_interval(k: int, n: int, z: float = Z95) -> tuple[float, float] | None:
@@ -91,6 +93,11 @@ def _group_row(key: Mapping[str, Any], recs: Sequence[Mapping[str, Any]]) -> dic
         vals = [m.get(f) for m in arrived]
         row[f"{f}_median"], row[f"{f}_p90"] = _pct(vals, 50), _pct(vals, 90)
         row[f"{f}_max"] = _pct(vals, 100)
+    for f in SMOOTHNESS_FIELDS:
+        vals = [m.get(f) for m in ms]
+        vals = [v for v in vals if v is not None and math.isfinite(v)]
+        row[f"{f}_mean"] = sum(vals) / len(vals) if vals else None
+        row[f"{f}_median"] = _pct(vals, 50)
     row["failures"] = [f for f in map(_failure, recs) if f is not None]
     return row
 
@@ -164,6 +171,19 @@ def _table(rows: Sequence[Mapping[str, Any]], first: str) -> list[str]:
     return out
 
 
+def _smooth_table(rows: Sequence[Mapping[str, Any]]) -> list[str]:
+    """Family x planner smoothness (issue 13): turn-rate and jerk RMS over the cooperative
+    drones of each encounter, mean and median over encounters."""
+    out = ["| Family | Planner | n | Turn-rate RMS mean (median) [rad/s] "
+           "| Jerk RMS mean (median) [m/s³] |", "|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['family']} | {r['planner']} | {r['n']} "
+                   f"| {_f(r['turn_rate_rms_radps_mean'], 3)} "
+                   f"({_f(r['turn_rate_rms_radps_median'], 3)}) "
+                   f"| {_f(r['jerk_rms_mps3_mean'], 1)} ({_f(r['jerk_rms_mps3_median'], 1)}) |")
+    return out
+
+
 def render_safety_markdown(summary: Mapping[str, Any], meta: Mapping[str, Any],
                            max_failures: int = 40) -> str:
     """safety.md: per fault setting the family x planner table, the circle swaps by size and
@@ -182,6 +202,8 @@ def render_safety_markdown(summary: Mapping[str, Any], meta: Mapping[str, Any],
     for f in faults:
         out += [f"## Fault setting `{f}`", "",
                 *_table([r for r in summary["rows"] if r["fault"] == f], "family"), ""]
+        out += [f"### Smoothness (`{f}`)", "",
+                *_smooth_table([r for r in summary["rows"] if r["fault"] == f]), ""]
         sw = [r for r in summary["circle_swap_by_size"] if r["fault"] == f]
         if sw:
             out += [f"### Circle swaps by swarm size (`{f}`)", "", *_table(sw, "n_drones"), ""]

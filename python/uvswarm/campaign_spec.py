@@ -39,7 +39,7 @@ from .scenario_io import KeyLocator, parse_toml_text
 __all__ = ["BUILTIN_SPECS", "CampaignSpec", "FaultSetting", "SpecError", "load_spec",
            "loads_spec", "safety_tasks"]
 
-BUILTIN_SPECS = ("safety", "safety_small", "safety_medium")
+BUILTIN_SPECS = ("safety", "safety_small", "safety_medium", "fair")
 _TOP = ("name", "description", "seed", "planners", "faults", "families")
 _FAULT = ("name", "loss_prob", "latency_s")
 #: Latency bound: above the tracker's message-age window (0.5 s) every message is dropped.

@@ -404,7 +404,7 @@ def build_parser() -> argparse.ArgumentParser:
         "encounters from --spec (writes OUT/safety.md, OUT/safety.json).")
     c.add_argument("--spec", default=None, metavar="SPEC",
                    help="safety-campaign spec: a TOML file or a built-in name (safety, "
-                   "safety_medium, safety_small); replaces --scenarios/--seeds/--seed0/"
+                   "safety_medium, safety_small, fair); replaces --scenarios/--seeds/--seed0/"
                    "--perturb-m (default: none, run the factorial campaign)")
     c.add_argument("--scenarios", nargs="+", default=None, metavar="SCENARIO",
                    help="built-in names or .toml files (default: scenario1 scenario2)")
