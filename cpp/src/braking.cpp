@@ -17,6 +17,8 @@ void BrakingParams::validate() const {
   check_range("noncoop_range_m", noncoop_range_m, 0.0, 1e4);
   check_range("noncoop_grace_s", noncoop_grace_s, 0.0, 10.0);
   check_range("noncoop_horizon_s", noncoop_horizon_s, 0.0, 60.0);
+  UVSWARM_CHECK(tube_reach_cap == 0 || tube_reach_cap == 1,
+                "tube_reach_cap = " << tube_reach_cap << " (allowed: 0 or 1)");
 }
 
 int braking_steps(double v_mps, const KinematicLimits& lim, double dt_s) {

@@ -41,6 +41,8 @@ const std::vector<Spec>& uavf_specs() {
       UAVF_PARAM("goal_tolerance_m", goal_tolerance_m, 1e-3, 100, false, "goal radius [m]"),
       UAVF_PARAM("arrival_omega_radps", arrival_omega_radps, 0, 100, false,
                  "speed near the goal <= this x radius of the arc onto it; 0 = off (docs 5.17)"),
+      UAVF_PARAM("emergency_onset", emergency_onset, 0, 1, true,
+                 "1: Emergency replanning only when a neighbour becomes Emergency (docs 5.18)"),
       UAVF_PARAM("sigma_scale", sigma_scale, 0, 10, false, "k in k-sigma inflation"),
       UAVF_PARAM("emergency_ttc_s", emergency_ttc_s, 0, 30, false,
                  "EmergencyStop below this time to contact [s]"),
@@ -64,6 +66,8 @@ const std::vector<Spec>& uavf_specs() {
                  "UV-only tracks within this range are hard-checked over the horizon [m]"),
       UAVF_PARAM("noncoop_grace_s", brake.noncoop_grace_s, 0, 10, false,
                  "a UV-only track inside that range for less than this is not hard yet [s]"),
+      UAVF_PARAM("tube_reach_cap", brake.tube_reach_cap, 0, 1, true,
+                 "1: braking tubes capped by a braking drone's reach from its sigma disc (docs 5.18)"),
       UAVF_PARAM("noncoop_horizon_s", brake.noncoop_horizon_s, 0, 60, false,
                  "look-ahead of that hard check, own roll-out continued straight [s]"),
       UAVF_PARAM("w_ttc", live.w_ttc, 0, 1e3, false, "weight of the time-to-contact term"),
@@ -118,6 +122,10 @@ const std::vector<Spec>& uavf_specs() {
                  "a neighbour nearer than this ends the calm (docs 5.15)"),
       UAVF_PARAM("calm_turn_time_s", profile.calm_turn_time_s, 0.1, 1e3, false,
                  "in calm the cap is at least the heading error over this time (docs 5.15)"),
+      UAVF_PARAM("w_ahead", ahead.w_ahead, 0, 1e3, false,
+                 "weight of neighbour conflicts past the horizon, w(1 - t/L) (docs 5.18)"),
+      UAVF_PARAM("lookahead_s", ahead.lookahead_s, 0, 60, false,
+                 "look-ahead L of that term [s]; <= horizon_s = off (docs 5.18)"),
       UAVF_PARAM("w_turn2", profile.w_turn2, 0, 1e3, false,
                  "weight of the mean squared turn rate over the horizon (docs 5.15)"),
   };
@@ -134,6 +142,8 @@ void UavfParams::validate() const {
   check_range("v_cruise_mps", v_cruise_mps, 0.0, 100.0);
   check_range("goal_tolerance_m", goal_tolerance_m, 0.0, 100.0, true, false);
   check_range("arrival_omega_radps", arrival_omega_radps, 0.0, 100.0);
+  UVSWARM_CHECK(emergency_onset == 0 || emergency_onset == 1,
+                "emergency_onset = " << emergency_onset << " (allowed: 0 or 1)");
   check_range("sigma_scale", sigma_scale, 0.0, 10.0);
   check_range("emergency_ttc_s", emergency_ttc_s, 0.0, 30.0);
   check_range("deviation_growth_mps", deviation_growth_mps, 0.0, 10.0);
@@ -151,6 +161,7 @@ void UavfParams::validate() const {
   commit.validate();
   smooth.validate();
   profile.validate();
+  ahead.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

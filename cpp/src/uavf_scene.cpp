@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "uvswarm/emergency_onset.hpp"
+
 namespace uvswarm {
 namespace uavf_detail {
 
@@ -119,8 +121,14 @@ void add_tube(const UavfParams& P, const PlanInput& in, const NeighbourTrack& nb
   const double t_stop = (nb.v_mps.norm() + sig_v + in.limits.a_max_mps2 * dt) /
                             std::abs(in.limits.a_min_mps2) + 2.0 * dt;
   double r_max = 0.0;
+  double D_max = 0.0, v_b = in.limits.v_max_mps;  // §5.18: reach of any braking neighbour
   for (int k = 0; k < n; ++k) {
     e[std::size_t(k)] += r0 + sig + sig_v * std::min(dt * double(k), t_stop);
+    if (P.brake.tube_reach_cap)
+      e[std::size_t(k)] = std::min(e[std::size_t(k)],
+                                   r0 + sig + D_max + (c[std::size_t(k)] - nb.p_m).norm());
+    D_max += v_b * dt;
+    v_b = braked_speed(v_b, 1, in.limits, dt);
     r_max = std::max(r_max, e[std::size_t(k)]);
   }
   SampledPath cp{0.0, dt, c};
@@ -240,6 +248,9 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
       sc.mask_discs.push_back({rel, d.r_rs_m});
     }
   }
+  // §5.18: the immediate replanning of §5.2 at the onset of an Emergency only
+  sc.emergency = emergency_replan(in.neighbours, in.t_s, in.dt_s, P.emergency_onset != 0,
+                                  mem.emergency);
   if (sc.emergency) mem.prev_binary.clear();  // immediate replanning: drop the hysteresis
   binary_histogram(sc.H, hp.tau_low, hp.tau_high, mem.prev_binary, sc.binary);
   const double r_turn = std::max(0.0, in.self.v_mps) / in.limits.omega_max_radps;

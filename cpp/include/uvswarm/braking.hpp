@@ -41,6 +41,9 @@ struct BrakingParams {
                                  ///< own roll-out continued straight past the horizon: resting
                                  ///< in an intruder's path is not "free" because contact comes
                                  ///< after horizon_s (docs §5.12) [s], [0, 60]
+  int tube_reach_cap = 1;        ///< 1: a neighbour's braking tube is capped by the reach of any
+                                 ///< braking drone within the limits from its k-sigma position
+                                 ///< disc (docs §5.18; 0 = uncapped velocity error), [0, 1]
   void validate() const;
 };
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "uvswarm/commitment.hpp"
+#include "uvswarm/emergency_onset.hpp"
 #include "uvswarm/fence.hpp"
 #include "uvswarm/kinematics.hpp"
 #include "uvswarm/smoothing.hpp"
@@ -96,6 +97,7 @@ struct PlannerMemory {
   LivenessMemory live;                   ///< UAVF: progress / stuck detection (liveness.hpp)
   CommittedPrimitive commit;             ///< UAVF: the primitive flown and announced (commitment.hpp)
   SmoothMemory smooth;                   ///< UAVF: previous command (smoothing.hpp, §5.10)
+  EmergencyMemory emergency;             ///< UAVF: Emergency neighbours (emergency_onset.hpp)
 };
 
 /// A named parameter with its documented allowed range (inclusive).

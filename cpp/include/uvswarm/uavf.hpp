@@ -13,6 +13,7 @@
 #include "uvswarm/histogram.hpp"
 #include "uvswarm/jerk_profile.hpp"
 #include "uvswarm/liveness.hpp"
+#include "uvswarm/lookahead.hpp"
 #include "uvswarm/planner.hpp"
 #include "uvswarm/smoothing.hpp"
 
@@ -29,6 +30,9 @@ struct UavfParams {
   /// reaches a goal at distance d_goal and heading error e, so a drone abeam its goal slows
   /// enough to turn onto it instead of orbiting it at the braking speed.
   double arrival_omega_radps = 1.0;
+  /// 1: the Emergency replanning of §5.2 (hysteresis and smoothness reference dropped) only
+  /// when a neighbour becomes Emergency; 0: at every decision while one is (docs §5.18), [0, 1].
+  int emergency_onset = 1;
   double sigma_scale = 2.0;        ///< neighbours inflated by sigma_scale·(1-sigma radius), [0, 10]
   double emergency_ttc_s = 1.0;    ///< fallback: EmergencyStop when even the safest braking
                                    ///< candidate collides within this time [s], [0, 30]
@@ -49,6 +53,7 @@ struct UavfParams {
   CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
   SmoothParams smooth;             ///< command smoothness between decisions (smoothing.hpp, §5.10)
   JerkProfileParams profile;       ///< smooth candidate set tried first (jerk_profile.hpp, §5.13)
+  AheadParams ahead;               ///< neighbour conflicts past the horizon (lookahead.hpp, §5.18)
   void validate() const;
 };
 
