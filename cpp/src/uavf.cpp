@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "uavf_ahead.hpp"
 #include "uavf_commit.hpp"
 #include "uavf_depth.hpp"
 #include "uavf_scene.hpp"
@@ -126,8 +125,7 @@ double obstacle_contact_ahead(const UavfParams& P, const PlanInput& in, const Ca
 }
 
 Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, const Scored& s,
-                    double lb, SampledPath& path, std::vector<Vec2>& own,
-                    const Lookahead* la = nullptr) {
+                    double lb, SampledPath& path, std::vector<Vec2>& own) {
   Evaluation e;
   const Candidate& c = s.c;
   if (P.brake.enabled) {
@@ -156,7 +154,6 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   const double T = P.cand.horizon_s;
   e.J = lb + P.live.w_ttc * (1.0 - std::min(e.t_all, T) / T) +
         P.live.w_side * wrong_side(P, in, sc, path, k_arr + 1);
-  if (la && k_arr > K) e.J += ahead_cost(P, in, *la, path);  // §5.18 (not past the arrival)
   return e;
 }
 
@@ -167,7 +164,7 @@ void best_continuation(const UavfParams& P, const PlanInput& in, const Scene& sc
                        double prev_dir, const GoalRef& g, const CommittedPrimitive& cm,
                        const std::vector<Candidate>& cands, SampledPath& path,
                        std::vector<Vec2>& own, PlanDiagnostics& diag, Scored& best,
-                       Evaluation& best_e, const Lookahead& la) {
+                       Evaluation& best_e) {
   std::vector<double> w;
   Scored s;
   for (std::size_t i = 0; i < cands.size(); ++i) {
@@ -181,7 +178,7 @@ void best_continuation(const UavfParams& P, const PlanInput& in, const Scene& sc
     const double lb = s.cost + (s.pruned ? P.live.w_prune : 0.0);
     if (lb >= best_e.J) continue;
     ++diag.candidates_evaluated;
-    const Evaluation e = evaluate(P, in, sc, s, lb, path, own, &la);
+    const Evaluation e = evaluate(P, in, sc, s, lb, path, own);
     if (e.safe() && e.J < best_e.J) {
       best = s;
       best_e = e;
@@ -271,8 +268,6 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   out.diag.histogram = sc.H;
   out.diag.blocked = sc.masked;
   out.diag.replanned = sc.emergency;
-  thread_local Lookahead la;  // §5.18: threatening neighbours past the horizon
-  build_lookahead(P, in, la);
   mem.prev_binary = sc.binary;
   const double d_goal = (in.goal_m - in.self.p_m).norm();
   if (d_goal <= P.goal_tolerance_m) {
@@ -311,7 +306,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   Evaluation cont_e;
   if (commitment_holds(P.commit, P.cand, in, mem, recovering))
     best_continuation(P, in, sc, prev_dir, g, mem.commit, cands, path, own, out.diag, cont,
-                      cont_e, la);
+                      cont_e);
   long chosen = -1;  // index into cands; -2 = the continuation
   bool braking = false;  // the braking fallback was chosen
   double best_J = HUGE_VAL, t_evade = -1.0;
@@ -333,7 +328,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     if (lb[idx] >= std::max(bar, chosen == -2 ? cont_e.J : best_J)) break;
     if (lb[idx] >= bar) continue;
     ++out.diag.candidates_evaluated;
-    const Evaluation e = evaluate(P, in, sc, sc_c[idx], lb[idx], path, own, &la);
+    const Evaluation e = evaluate(P, in, sc, sc_c[idx], lb[idx], path, own);
     if (!e.braking_safe) continue;
     if (!e.safe()) {  // hard: non-cooperative ones
       evade_t[idx] = e.t_nc;  // candidate evasion of a non-cooperative track (may speed up)

@@ -122,10 +122,6 @@ const std::vector<Spec>& uavf_specs() {
                  "a neighbour nearer than this ends the calm (docs 5.15)"),
       UAVF_PARAM("calm_turn_time_s", profile.calm_turn_time_s, 0.1, 1e3, false,
                  "in calm the cap is at least the heading error over this time (docs 5.15)"),
-      UAVF_PARAM("w_ahead", ahead.w_ahead, 0, 1e3, false,
-                 "weight of neighbour conflicts past the horizon, w(1 - t/L) (docs 5.18)"),
-      UAVF_PARAM("lookahead_s", ahead.lookahead_s, 0, 60, false,
-                 "look-ahead L of that term [s]; <= horizon_s = off (docs 5.18)"),
       UAVF_PARAM("w_turn2", profile.w_turn2, 0, 1e3, false,
                  "weight of the mean squared turn rate over the horizon (docs 5.15)"),
   };
@@ -161,7 +157,6 @@ void UavfParams::validate() const {
   commit.validate();
   smooth.validate();
   profile.validate();
-  ahead.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

@@ -13,7 +13,6 @@
 #include "uvswarm/histogram.hpp"
 #include "uvswarm/jerk_profile.hpp"
 #include "uvswarm/liveness.hpp"
-#include "uvswarm/lookahead.hpp"
 #include "uvswarm/planner.hpp"
 #include "uvswarm/smoothing.hpp"
 
@@ -53,7 +52,6 @@ struct UavfParams {
   CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
   SmoothParams smooth;             ///< command smoothness between decisions (smoothing.hpp, §5.10)
   JerkProfileParams profile;       ///< smooth candidate set tried first (jerk_profile.hpp, §5.13)
-  AheadParams ahead;               ///< neighbour conflicts past the horizon (lookahead.hpp, §5.18)
   void validate() const;
 };
 
