@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import numpy as np
 import pytest
 from uvswarm import builtins
 from uvswarm.metrics import compute_metrics
@@ -79,7 +80,8 @@ def test_regression_no_orbit_around_the_goal():
     drone 0 reached its goal's neighbourhood 40° off its bearing at the braking speed
     sqrt(2|a_min|d) ≈ 7 m/s and orbited it 4-5 m away until t_max. The arrival turn rate
     (docs §5.17) caps the preferred speed at arrival_omega_radps x the radius of the arc onto the
-    goal; with it off the same encounter times out."""
+    goal; with it off the same encounter times out (on the tree of §5.17: the §5.18 rules,
+    which change this encounter's approach, off too; the closed-form witness below needs none)."""
     from uvswarm.campaign_run import task_id
     from uvswarm.campaign_safety import safety_tasks
     from uvswarm.campaign_spec import load_spec
@@ -88,8 +90,39 @@ def test_regression_no_orbit_around_the_goal():
                 if task_id(t).startswith("crossing_00001_s0|uavf|seed=2813677940|"))
     runs = {}
     for omega in (1.0, 0.0):
+        pp = {"arrival_omega_radps": omega}
+        if omega == 0.0:
+            pp.update(tube_reach_cap=0, emergency_onset=0)
         r = simulate(task.scenario, "uavf", seed=task.seed, **dict(task.options),
-                     planner_params={"arrival_omega_radps": omega})
+                     planner_params=pp)
         runs[omega] = compute_metrics(r)
     assert runs[1.0].all_arrived and runs[1.0].collisions == 0
     assert not runs[0.0].all_arrived
+
+
+@pytest.mark.parametrize("d_m,e_rad,v_mps", [(5.0, 0.7, 7.0), (6.0, 0.9, 7.5), (3.0, 1.0, 5.0)])
+def test_alone_abeam_the_goal_no_orbit(d_m, e_rad, v_mps):
+    """The orbit without any encounter: alone, d_m from the goal, e_rad off its bearing, at the
+    braking speed. With arrival_omega_radps = 1 the drone arrives within 4 s; with 0 it circles
+    the goal for the 30 s of the test."""
+    from uvswarm import _core as core
+
+    def fly(omega: float) -> float | None:
+        pl = core.make_planner("uavf")
+        pl.set_param("arrival_omega_radps", omega)
+        mem = core.PlannerMemory()
+        s = core.DroneState(p_m=np.zeros(2), heading_rad=0.0, v_mps=v_mps)
+        goal = d_m * np.array([np.cos(e_rad), np.sin(e_rad)])
+        for k in range(300):
+            out = pl.plan(core.PlanInput(t_s=k * 0.1, dt_s=0.1, radius_m=0.5, goal_m=goal,
+                                         self_state=s, neighbours=[]), mem)
+            if out.status == core.PlanStatus.GoalReached:
+                return k * 0.1
+            n = core.arc_step(s, out.v_cmd_mps, out.omega_cmd_radps, 0.1)
+            s = core.DroneState(p_m=n.p_m, heading_rad=n.heading_rad, v_mps=out.v_cmd_mps,
+                                omega_radps=out.omega_cmd_radps)
+        return None
+
+    t_on = fly(1.0)
+    assert t_on is not None and t_on <= 4.0
+    assert fly(0.0) is None
