@@ -1,0 +1,86 @@
+/// @file ct_horizon.cpp
+/// @brief The CT mode's unscented horizon in structure-of-arrays form (ct_horizon.hpp).
+#include "uvswarm/ct_horizon.hpp"
+
+#include <cmath>
+
+#include "uvswarm/ct_model.hpp"
+#include "uvswarm/ukf.hpp"
+
+namespace uvswarm {
+namespace {
+
+constexpr int kS = UnscentedKalmanFilter<7>::kS;  // 15 sigma points
+
+/// The sigma points, one array per component of [px, py, vx, vy, ax, ay, omega].
+struct SigmaSoA {
+  double px[kS], py[kS], vx[kS], vy[kS], ax[kS], ay[kS], w[kS];
+};
+
+/// One sample of the flow for every sigma point: ModeModel::fx (CT) then the decays, with
+/// exactly its operations (imm.hpp): theta = omega T, S1, S2 of turn_integrals, p += S1 v0 +
+/// S2 a0, v = R(theta)(v0 + T a0), a = R(theta) a0, then a *= f_a, omega *= f_w.
+void flow(SigmaSoA& X, double T, double f_a, double f_w) {
+  double c[kS], s[kS];
+  for (int i = 0; i < kS; ++i) {
+    const double th = X.w[i] * T;
+    c[i] = std::cos(th);
+    s[i] = std::sin(th);
+  }
+  for (int i = 0; i < kS; ++i) {
+    const TurnIntegrals ti = turn_integrals(X.w[i], T, s[i], c[i]);
+    const double vx = X.vx[i], vy = X.vy[i], ax = X.ax[i], ay = X.ay[i];
+    const double s1x = ti.c1 * vx - ti.s1 * vy, s1y = ti.s1 * vx + ti.c1 * vy;
+    const double s2x = ti.c2 * ax - ti.s2 * ay, s2y = ti.s2 * ax + ti.c2 * ay;
+    X.px[i] += s1x + s2x;
+    X.py[i] += s1y + s2y;
+    const double ux = vx + T * ax, uy = vy + T * ay;
+    X.vx[i] = c[i] * ux - s[i] * uy;
+    X.vy[i] = s[i] * ux + c[i] * uy;
+    X.ax[i] = (c[i] * ax - s[i] * ay) * f_a;
+    X.ay[i] = (s[i] * ax + c[i] * ay) * f_a;
+    X.w[i] *= f_w;
+  }
+}
+
+}  // namespace
+
+void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f_w,
+                              double dt_s, std::size_t n, std::vector<Vec2>& mean_m,
+                              std::vector<Mat2>& cov_m2, std::vector<Vec2>& mean_v) {
+  const UnscentedKalmanFilter<7> ukf(x, P, SigmaPointParams{});  // validates P, the weights
+  const auto S = ukf.sigma_points(x, P);
+  const auto& Wm = ukf.Wm();
+  const auto& Wc = ukf.Wc();
+  SigmaSoA X;
+  for (int i = 0; i < kS; ++i) {
+    X.px[i] = S(0, i);
+    X.py[i] = S(1, i);
+    X.vx[i] = S(2, i);
+    X.vy[i] = S(3, i);
+    X.ax[i] = S(4, i);
+    X.ay[i] = S(5, i);
+    X.w[i] = S(6, i);
+  }
+  mean_m.resize(n);
+  cov_m2.resize(n);
+  mean_v.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0) flow(X, dt_s, f_a, f_w);
+    // the moments exactly as horizon.hpp accumulates them (same expressions, same order)
+    Vec2 m = Vec2::Zero();
+    for (int i = 0; i < kS; ++i) m += Wm(i) * Vec2(X.px[i], X.py[i]);
+    Mat2 c = Mat2::Zero();
+    for (int i = 0; i < kS; ++i) {
+      const Vec2 d = Vec2(X.px[i], X.py[i]) - m;
+      c += Wc(i) * d * d.transpose();
+    }
+    mean_m[k] = m;
+    cov_m2[k] = 0.5 * (c + c.transpose());
+    Vec2 v = Vec2::Zero();
+    for (int i = 0; i < kS; ++i) v += Wm(i) * Vec2(X.vx[i], X.vy[i]);
+    mean_v[k] = v;
+  }
+}
+
+}  // namespace uvswarm
