@@ -122,7 +122,7 @@ void bind_imm(py::module_& m) {
            py::arg("beta") = 2.0, py::arg("kappa") = 0.0)
       .def_property_readonly("x", [](const PyImm& f) { return Vec7(f.s.mean()); })
       .def_property_readonly("P", [](const PyImm& f) { return Mat7(f.s.cov()); })
-      .def_property_readonly("mu", [](const PyImm& f) { return f.s.mu; })
+      .def_property_readonly("mu", [](const PyImm& f) { return f.s.mu.to_vector(); })
       .def("mode_x", [](const PyImm& f, std::size_t j) { return Vec7(f.s.x.at(j)); })
       .def("mode_P", [](const PyImm& f, std::size_t j) { return Mat7(f.s.P.at(j)); })
       .def("predict", &PyImm::predict, py::arg("dt"), py::arg("Pi"),

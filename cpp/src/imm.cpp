@@ -21,7 +21,7 @@ void imm_predict(ImmState& s, const std::vector<ModeModel>& modes, const Eigen::
     double cbar = 0.0;
     for (std::size_t i = 0; i < M; ++i) cbar += Pi(long(i), long(j)) * s.mu[i];
     Vec7 x0 = Vec7::Zero();
-    std::vector<double> w(M, 0.0);
+    double w[kMaxImmModes] = {};
     for (std::size_t i = 0; i < M; ++i) {
       w[i] = cbar > 0.0 ? Pi(long(i), long(j)) * s.mu[i] / cbar : (i == j ? 1.0 : 0.0);
       x0 += w[i] * s.x[i];
@@ -52,9 +52,9 @@ namespace {
 /// of imm_update_impl when the direct products underflow); writes them into `out`, stores it in
 /// `s` and returns log sum_j mu_j L_j. Throws only when no mode has a finite weight (NaN
 /// likelihoods or all mu_j = 0), which is a failed filter, not an underflow.
-double log_domain_mode_update(ImmState& s, ImmState& out, const std::vector<double>& ll) {
-  const std::size_t K = ll.size();
-  std::vector<double> lw(K);
+double log_domain_mode_update(ImmState& s, ImmState& out, const double* ll) {
+  const std::size_t K = s.x.size();
+  double lw[kMaxImmModes] = {};
   double m = -HUGE_VAL;
   for (std::size_t j = 0; j < K; ++j) {
     lw[j] = s.mu[j] > 0.0 ? std::log(s.mu[j]) + ll[j] : -HUGE_VAL;
@@ -76,7 +76,7 @@ double imm_update_impl(ImmState& s, const Eigen::Matrix<double, M, 1>& z,
                        const SigmaPointParams& sp) {
   const std::size_t K = s.x.size();
   ImmState out = s;
-  std::vector<double> ll(K);
+  double ll[kMaxImmModes] = {};
   double ll_max = -HUGE_VAL;
   for (std::size_t j = 0; j < K; ++j) {
     UnscentedKalmanFilter<7> f(s.x[j], s.P[j], sp);

@@ -443,7 +443,7 @@ const AnnouncedIntent* TrackManager::intent(int id) const {
 }
 
 std::vector<double> TrackManager::mode_probabilities(int id) const {
-  return Impl::get(*this, id).turn.mu;
+  return Impl::get(*this, id).turn.mu.to_vector();
 }
 
 void TrackManager::update_state_message(const StateMessage& msg, double receiver_t_s) {

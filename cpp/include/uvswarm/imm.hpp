@@ -113,7 +113,8 @@ double imm_update(ImmState& s, const Eigen::Matrix<double, 1, 1>& z,
 inline ImmState make_imm_state(const Vec7& x0, const Mat7& P0, const std::vector<double>& mu0) {
   check_all_finite("x0", x0);
   check_spd("P0", P0);
-  UVSWARM_CHECK(!mu0.empty(), "mu0 must not be empty");
+  UVSWARM_CHECK(!mu0.empty() && mu0.size() <= kMaxImmModes,
+                "mu0 has " << mu0.size() << " modes (allowed: 1 to " << kMaxImmModes << ")");
   double sum = 0.0;
   for (double m : mu0) {
     UVSWARM_CHECK(std::isfinite(m) && m >= 0.0, "mu0 entries must be >= 0, got " << m);

@@ -1,0 +1,62 @@
+// CPU time of the IMM CT mode's horizon (issue 10): the generic unscented horizon of
+// horizon.hpp with the CT flow against ct_mode_position_horizon (ct_horizon.hpp, bitwise the
+// same result), on random tracks, 31 samples at 0.1 s (the simulator's 3 s horizon). Thread
+// CPU time, so a loaded machine inflates both alike; prints µs per track and the ratio.
+//   ./build/dev/bench_ct_horizon [tracks]
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include "uvswarm/ct_horizon.hpp"
+#include "uvswarm/horizon.hpp"
+#include "uvswarm/imm.hpp"
+#include "uvswarm/thread_clock.hpp"
+
+using namespace uvswarm;
+
+int main(int argc, char** argv) {
+  const int n_tracks = argc > 1 ? std::atoi(argv[1]) : 2000;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vec7> xs;
+  std::vector<Mat7> Ps;
+  for (int t = 0; t < n_tracks; ++t) {
+    Vec7 x;
+    for (int i = 0; i < 7; ++i) x(i) = 3.0 * g(rng);
+    x(6) = 0.3 * g(rng);
+    Mat7 A;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j) A(i, j) = 0.3 * g(rng);
+    xs.push_back(x);
+    Ps.push_back(symmetrised(Mat7(A * A.transpose() + 0.01 * Mat7::Identity())));
+  }
+  const double f_a = std::exp(-0.2), f_w = std::exp(-0.2), dt = 0.1;
+  const std::size_t n = 31;
+  const ModeModel ct{ModeKind::CT, 0.3, 2.0};
+  std::vector<Vec2> m, v;
+  std::vector<Mat2> c;
+  double sink = 0.0;
+  const double t0 = thread_cpu_time_us();
+  for (int t = 0; t < n_tracks; ++t) {
+    unscented_position_horizon<7>(
+        xs[t], Ps[t],
+        [&](const Vec7& s, double T) {
+          Vec7 y = ct.fx(s, T);
+          y.segment<2>(4) *= f_a;
+          y(6) *= f_w;
+          return y;
+        },
+        dt, n, SigmaPointParams{}, m, c, &v);
+    sink += m.back().x();
+  }
+  const double t1 = thread_cpu_time_us();
+  for (int t = 0; t < n_tracks; ++t) {
+    ct_mode_position_horizon(xs[t], Ps[t], f_a, f_w, dt, n, m, c, v);
+    sink -= m.back().x();
+  }
+  const double t2 = thread_cpu_time_us();
+  const double a = (t1 - t0) / n_tracks, b = (t2 - t1) / n_tracks;
+  std::printf("CT horizon, 31 samples: generic %.2f us/track, ct_mode_position_horizon %.2f "
+              "us/track, ratio %.2f (check %g)\n", a, b, a / b, sink);
+  return 0;
+}
