@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "uvswarm/ct_model.hpp"
+#include "uvswarm/trig_kernel.hpp"
 #include "uvswarm/ukf.hpp"
 
 namespace uvswarm {
@@ -18,20 +19,45 @@ struct SigmaSoA {
 };
 
 /// One sample of the flow for every sigma point: ModeModel::fx (CT) then the decays, with
-/// exactly its operations (imm.hpp): theta = omega T, S1, S2 of turn_integrals, p += S1 v0 +
-/// S2 a0, v = R(theta)(v0 + T a0), a = R(theta) a0, then a *= f_a, omega *= f_w.
-void flow(SigmaSoA& X, double T, double f_a, double f_w) {
-  double c[kS], s[kS];
+/// exactly its operations (imm.hpp): theta = omega T, S1, S2 of turn_integrals (its closed
+/// form in a loop without branches, which vectorises, its series where it takes it), p += S1 v0 + S2 a0, v = R(theta)(v0 + T a0), a = R(theta) a0, then a *= f_a,
+/// omega *= f_w. The sines and cosines from libm (bitwise the generic horizon) or from
+/// trig_kernel.hpp (within 1 ulp of them).
+void flow(SigmaSoA& X, double T, double f_a, double f_w, HorizonTrig trig) {
+  double th[kS], c[kS], s[kS];
+  for (int i = 0; i < kS; ++i) th[i] = X.w[i] * T;
+  if (trig == HorizonTrig::Kernel) {
+    sincos_many(th, s, c, kS);
+  } else {
+    for (int i = 0; i < kS; ++i) {
+      c[i] = std::cos(th[i]);
+      s[i] = std::sin(th[i]);
+    }
+  }
+  // turn_integrals (ct_model.hpp): the closed form for every point (an unconditional loop
+  // vectorises), then the Taylor series of turn_integrals itself where |theta| < 1e-3
+  double ti[4][kS];
   for (int i = 0; i < kS; ++i) {
-    const double th = X.w[i] * T;
-    c[i] = std::cos(th);
-    s[i] = std::sin(th);
+    const double w = X.w[i];
+    ti[0][i] = s[i] / w;
+    ti[1][i] = (1.0 - c[i]) / w;
+    ti[2][i] = T * s[i] / w + (c[i] - 1.0) / (w * w);
+    ti[3][i] = -T * c[i] / w + s[i] / (w * w);
   }
   for (int i = 0; i < kS; ++i) {
-    const TurnIntegrals ti = turn_integrals(X.w[i], T, s[i], c[i]);
+    if (std::abs(th[i]) < 1e-3) {
+      const TurnIntegrals r = turn_integrals(X.w[i], T, s[i], c[i]);
+      ti[0][i] = r.c1;
+      ti[1][i] = r.s1;
+      ti[2][i] = r.c2;
+      ti[3][i] = r.s2;
+    }
+  }
+  for (int i = 0; i < kS; ++i) {
+    const double c1 = ti[0][i], s1 = ti[1][i], c2 = ti[2][i], s2 = ti[3][i];
     const double vx = X.vx[i], vy = X.vy[i], ax = X.ax[i], ay = X.ay[i];
-    const double s1x = ti.c1 * vx - ti.s1 * vy, s1y = ti.s1 * vx + ti.c1 * vy;
-    const double s2x = ti.c2 * ax - ti.s2 * ay, s2y = ti.s2 * ax + ti.c2 * ay;
+    const double s1x = c1 * vx - s1 * vy, s1y = s1 * vx + c1 * vy;
+    const double s2x = c2 * ax - s2 * ay, s2y = s2 * ax + c2 * ay;
     X.px[i] += s1x + s2x;
     X.py[i] += s1y + s2y;
     const double ux = vx + T * ax, uy = vy + T * ay;
@@ -47,7 +73,8 @@ void flow(SigmaSoA& X, double T, double f_a, double f_w) {
 
 void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f_w,
                               double dt_s, std::size_t n, std::vector<Vec2>& mean_m,
-                              std::vector<Mat2>& cov_m2, std::vector<Vec2>& mean_v) {
+                              std::vector<Mat2>& cov_m2, std::vector<Vec2>& mean_v,
+                              HorizonTrig trig) {
   const UnscentedKalmanFilter<7> ukf(x, P, SigmaPointParams{});  // validates P, the weights
   const auto S = ukf.sigma_points(x, P);
   const auto& Wm = ukf.Wm();
@@ -66,7 +93,7 @@ void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f
   cov_m2.resize(n);
   mean_v.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0) flow(X, dt_s, f_a, f_w);
+    if (k > 0) flow(X, dt_s, f_a, f_w, trig);
     // the moments exactly as horizon.hpp accumulates them (same expressions, same order)
     Vec2 m = Vec2::Zero();
     for (int i = 0; i < kS; ++i) m += Wm(i) * Vec2(X.px[i], X.py[i]);

@@ -20,12 +20,17 @@
 
 namespace uvswarm {
 
+/// Where the flow's sines and cosines come from: libm (the result is the generic horizon's
+/// bit for bit) or trig_kernel.hpp (vectorised, within 1 ulp of libm's per value).
+enum class HorizonTrig { Libm, Kernel };
+
 /// Mean and 2x2 covariance of the position (and mean velocity) at t0 + k dt_s, k = 0..n-1, of
 /// the CT mode (x, P) with default sigma-point parameters; process noise is not included (the
 /// caller adds it in closed form). Outputs are resized to n. Throws std::invalid_argument when
 /// x is not finite or P is not symmetric positive definite (as the UKF's constructor).
 void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f_w,
                               double dt_s, std::size_t n, std::vector<Vec2>& mean_m,
-                              std::vector<Mat2>& cov_m2, std::vector<Vec2>& mean_v);
+                              std::vector<Mat2>& cov_m2, std::vector<Vec2>& mean_v,
+                              HorizonTrig trig = HorizonTrig::Libm);
 
 }  // namespace uvswarm

@@ -24,8 +24,8 @@ void turn_track_update_range_bearing(ImmState& s, const Vec2& z, const Vec2& sig
 void turn_track_update_range(ImmState& s, double range_m, double sigma_m, const Vec2& observer_m);
 void turn_track_update_state(ImmState& s, const Eigen::Vector4d& z, const Eigen::Vector4d& sigma);
 /// Mean and position covariance at t0 + k dt: per mode closed form (CA) or the unscented
-/// horizon (CT, horizon.hpp) plus closed-form process noise; modes combined with
-/// mu_k = mu Pi(dt)^k (moment matching).
+/// horizon (CT: horizon.hpp's, computed by ct_horizon.hpp in structure-of-arrays form) plus
+/// closed-form process noise; modes combined with mu_k = mu Pi(dt)^k (moment matching).
 PredictedTrajectory turn_track_trajectory(const ImmState& s, const TrackManagerParams& p,
                                           double t0_s, double horizon_s, double dt_s);
 /// Same into `out`, reusing its buffers and per-thread scratch (no allocation once warm,

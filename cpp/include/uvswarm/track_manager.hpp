@@ -8,6 +8,7 @@
 /// implements it (cpp/src/track_manager.cpp) and may add members, not change these.
 #include <Eigen/Core>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <set>
 #include <vector>
@@ -170,10 +171,11 @@ class TrackManager {
     Vec2 msg_a_mps2{0.0, 0.0};  ///< a state message's acceleration (used to start a track)
     TrackEstimate post;
   };
-  /// The snapshot before the buffered window and the measurements inside it (time order).
+  /// The snapshot before the buffered window and the measurements inside it (time order; a
+  /// deque: trimming the oldest entries does not move the rest, issue 10).
   struct History {
     TrackEstimate anchor;
-    std::vector<Buffered> entries;
+    std::deque<Buffered> entries;
     bool uv_seen = false;  ///< an own range(+bearing) measurement has been applied
   };
   TrackManagerParams params_;
