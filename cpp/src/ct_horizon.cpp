@@ -94,19 +94,31 @@ void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f
   mean_v.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     if (k > 0) flow(X, dt_s, f_a, f_w, trig);
-    // the moments exactly as horizon.hpp accumulates them (same expressions, same order)
-    Vec2 m = Vec2::Zero();
-    for (int i = 0; i < kS; ++i) m += Wm(i) * Vec2(X.px[i], X.py[i]);
-    Mat2 c = Mat2::Zero();
+    // the moments as horizon.hpp accumulates them with Eigen (m += Wm_i x_i from zero;
+    // c += (Wc_i d) d^T, entry (r, s) = (Wc_i d_r) d_s; then (c + c^T) / 2), scalar
+    double m0 = 0.0, m1 = 0.0, u0 = 0.0, u1 = 0.0;
     for (int i = 0; i < kS; ++i) {
-      const Vec2 d = Vec2(X.px[i], X.py[i]) - m;
-      c += Wc(i) * d * d.transpose();
+      m0 += Wm(i) * X.px[i];
+      m1 += Wm(i) * X.py[i];
+      u0 += Wm(i) * X.vx[i];
+      u1 += Wm(i) * X.vy[i];
     }
-    mean_m[k] = m;
-    cov_m2[k] = 0.5 * (c + c.transpose());
-    Vec2 v = Vec2::Zero();
-    for (int i = 0; i < kS; ++i) v += Wm(i) * Vec2(X.vx[i], X.vy[i]);
-    mean_v[k] = v;
+    double c00 = 0.0, c01 = 0.0, c10 = 0.0, c11 = 0.0;
+    for (int i = 0; i < kS; ++i) {
+      const double d0 = X.px[i] - m0, d1 = X.py[i] - m1;
+      const double w0 = Wc(i) * d0, w1 = Wc(i) * d1;
+      c00 += w0 * d0;
+      c10 += w1 * d0;
+      c01 += w0 * d1;
+      c11 += w1 * d1;
+    }
+    mean_m[k] = Vec2(m0, m1);
+    Mat2& ck = cov_m2[k];
+    ck(0, 0) = 0.5 * (c00 + c00);
+    ck(1, 0) = 0.5 * (c10 + c01);
+    ck(0, 1) = 0.5 * (c01 + c10);
+    ck(1, 1) = 0.5 * (c11 + c11);
+    mean_v[k] = Vec2(u0, u1);
   }
 }
 

@@ -4,14 +4,16 @@
 /// unscented horizon of horizon.hpp specialised to the CT flow of imm.hpp (ModeModel::fx with
 /// kind CT) followed by the horizon decays a <- f_a a, omega <- f_w omega per sample.
 ///
-/// Bit for bit the result of
+/// With HorizonTrig::Libm, bit for bit the result of
 ///   unscented_position_horizon<7>(x, P, [](x, dt) { y = ct.fx(x, dt); y.a *= f_a;
 ///                                                  y.omega *= f_w; return y; }, dt, n, ...)
 /// (cpp/tests/test_ct_horizon.cpp compares the two bitwise): the same sigma points, the same
 /// floating-point operations in the same order per sigma point, the same accumulation of the
 /// moments. What changes is the layout: the 15 sigma points are kept as one array per state
-/// component (no 7-vector copies per flow), their sines and cosines are computed in one pass
-/// and the flow of the 15 points runs as one loop over arrays.
+/// component (no 7-vector copies per flow) and the flow of the 15 points runs as loops over
+/// arrays that vectorise. With HorizonTrig::Kernel (what the IMM horizon uses) the sines and
+/// cosines come from trig_kernel.hpp (vectorised, within 1 ulp of libm's, 94 % of them equal):
+/// the moments then agree with the generic horizon to round-off (3e-14 relative in the test).
 #include <cstddef>
 #include <vector>
 
