@@ -63,13 +63,23 @@ struct ModeMemo {
   Eigen::MatrixXd Pi;
   Mat2 Pi2 = Mat2::Identity();  ///< Pi padded with the identity to 2 x 2
 };
+bool memo_matches(const ModeMemo& m, const TrackManagerParams& p, double dt_s) {
+  return m.model == p.model && m.q_jerk == p.q_jerk && m.ct_q_jerk == p.ct_q_jerk &&
+         m.q_omega == p.q_omega && m.sojourn_ca == p.sojourn_ca_s &&
+         m.sojourn_ct == p.sojourn_ct_s && m.dt == dt_s;
+}
+/// A few entries: the filter predicts over several intervals per step (UV period, message
+/// delays, the estimate at the step time), the horizon over the sample spacing.
 const ModeMemo& mode_memo(const TrackManagerParams& p, double dt_s) {
-  thread_local ModeMemo m;
-  if (m.model == p.model && m.q_jerk == p.q_jerk && m.ct_q_jerk == p.ct_q_jerk &&
-      m.q_omega == p.q_omega && m.sojourn_ca == p.sojourn_ca_s &&
-      m.sojourn_ct == p.sojourn_ct_s && m.dt == dt_s)
-    return m;
-  m.Pi = mode_transition(sojourns_of(p), dt_s);  // validates dt (may throw: memo untouched)
+  constexpr std::size_t kEntries = 4;
+  thread_local ModeMemo memo[kEntries];
+  thread_local std::size_t next = 0;
+  for (const ModeMemo& m : memo)
+    if (memo_matches(m, p, dt_s)) return m;
+  ModeMemo& m = memo[next];
+  m.dt = NAN;  // invalid until complete (mode_transition may throw)
+  m.Pi = mode_transition(sojourns_of(p), dt_s);  // validates dt
+  next = (next + 1) % kEntries;
   m.modes = modes_of(p);
   m.set = mode_set_of(p);
   m.Pi2.setIdentity();
