@@ -5,7 +5,7 @@ timers (SimConfig.profile_phases) they are not inflated by preemption on a share
     cmake -S . -B build/dev -DUVSWARM_BUILD_BENCH=ON ... && cmake --build build/dev --target bench_step
     perf record -F 120 --call-graph dwarf,32768 -o step.data build/dev/bench_step 1000 30 400 1
     perf script -i step.data | c++filt > step.txt
-    python bench/perf_phases.py step.txt --hz 120 --drone-steps 30000 [--out phases.json]
+    python bench/perf_phases.py step.txt --hz 120 --drone-steps 30000 [--by-phase 15] [--out phases.json]
 
 A sample's phase is that of its innermost frame naming a phase entry point (the prediction and
 planning entry points win over what they call: the estimate inside a horizon prediction is
@@ -93,16 +93,21 @@ def main() -> None:
     ap.add_argument("--hz", type=float, required=True, help="perf record -F")
     ap.add_argument("--drone-steps", type=float, required=True, help="N x steps of the run")
     ap.add_argument("--top", type=int, default=25)
+    ap.add_argument("--by-phase", type=int, default=0,
+                    help="also the top N self-time functions of every phase")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     us = 1e6 / args.hz / args.drone_steps  # µs per drone-step of one sample
     phases: Dict[str, int] = collections.Counter()
     incl: Dict[str, int] = collections.Counter()
     leaf: Dict[str, int] = collections.Counter()
+    leaf_by_phase: Dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
     total = 0
     for st in stacks(args.script):
         total += 1
-        phases[phase_of(st)] += 1
+        ph = phase_of(st)
+        phases[ph] += 1
+        leaf_by_phase[ph][short(st[0])] += 1
         for f in {short(x) for x in st}:
             incl[f] += 1
         leaf[short(st[0])] += 1
@@ -113,6 +118,11 @@ def main() -> None:
         "top_self_us_per_drone_step": {k: v * us for k, v in leaf.most_common(args.top)},
         "top_inclusive_us_per_drone_step": {k: v * us for k, v in incl.most_common(args.top + 10)},
     }
+    if args.by_phase > 0:
+        out["top_self_by_phase_us_per_drone_step"] = {
+            ph: {k: v * us for k, v in c.most_common(args.by_phase)}
+            for ph, c in sorted(leaf_by_phase.items(), key=lambda kv: -phases[kv[0]])
+        }
     text = json.dumps(out, indent=1)
     if args.out:
         args.out.write_text(text)
