@@ -29,7 +29,7 @@ void imm_predict(ImmState& s, const std::vector<ModeModel>& modes, const Eigen::
     Mat7 P0 = Mat7::Zero();
     for (std::size_t i = 0; i < M; ++i) {
       const Vec7 d = s.x[i] - x0;
-      P0 += w[i] * (d * d.transpose() + s.P[i]);
+      P0 += w[i] * (d * d.transpose() + Mat7(s.P[i]));
     }
     out.mu[j] = cbar;
     if (dt_s == 0.0) {

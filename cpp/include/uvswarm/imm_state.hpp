@@ -66,10 +66,37 @@ class ModeArray {
   std::size_t n_ = 0;
 };
 
+/// A symmetric 7 x 7 matrix stored as its lower triangle (28 of 49 numbers). Lossless for the
+/// IMM's per-mode covariances, which every writer symmetrises exactly (make_imm_state,
+/// imm_predict, imm_update: (M + M^T)/2 is bitwise symmetric), so an ImmState, the buffered
+/// estimates' main content, is 600 instead of 936 bytes (issue 10). Converts to and from Mat7
+/// implicitly; the upper triangle of an assigned matrix is not read.
+class SymMat7 {
+ public:
+  SymMat7() = default;
+  SymMat7(const Mat7& m) { *this = m; }  // NOLINT: implicit by design
+  SymMat7& operator=(const Mat7& m) {
+    int k = 0;
+    for (int j = 0; j < 7; ++j)
+      for (int i = j; i < 7; ++i) a_[std::size_t(k++)] = m(i, j);
+    return *this;
+  }
+  operator Mat7() const {  // NOLINT: implicit by design
+    Mat7 m;
+    int k = 0;
+    for (int j = 0; j < 7; ++j)
+      for (int i = j; i < 7; ++i) m(i, j) = m(j, i) = a_[std::size_t(k++)];
+    return m;
+  }
+
+ private:
+  std::array<double, 28> a_{};
+};
+
 /// Per-mode means and covariances plus mode probabilities (one mode for a plain CT track).
 struct ImmState {
   ModeArray<Vec7> x;     ///< per-mode mean
-  ModeArray<Mat7> P;     ///< per-mode covariance
+  ModeArray<SymMat7> P;  ///< per-mode covariance (symmetric, packed)
   ModeArray<double> mu;  ///< mode probabilities (sum 1)
   bool empty() const { return x.empty(); }
   /// Moment-matched combination: x = sum mu_j x_j, P = sum mu_j (P_j + d_j d_j^T).
@@ -83,7 +110,7 @@ struct ImmState {
     Mat7 c = Mat7::Zero();
     for (std::size_t j = 0; j < x.size(); ++j) {
       const Vec7 d = x[j] - m;
-      c += mu[j] * (P[j] + d * d.transpose());
+      c += mu[j] * (Mat7(P[j]) + d * d.transpose());
     }
     return c;
   }
