@@ -1,6 +1,7 @@
 // CPU time of the IMM CT mode's horizon (issue 10): the generic unscented horizon of
 // horizon.hpp with the CT flow against ct_mode_position_horizon (ct_horizon.hpp) with libm's
-// sines and cosines (bitwise the same result) and with trig_kernel.hpp's (within 1 ulp each), on random tracks, 31 samples at 0.1 s (the simulator's 3 s horizon). Thread
+// sines and cosines (bitwise the same result), on random tracks, 31 samples at 0.1 s (the
+// simulator's 3 s horizon). Thread
 // CPU time, so a loaded machine inflates both alike; prints µs per track and the ratio.
 //   ./build/dev/bench_ct_horizon [tracks]
 #include <cstdio>
@@ -55,14 +56,8 @@ int main(int argc, char** argv) {
     sink -= m.back().x();
   }
   const double t2 = thread_cpu_time_us();
-  for (int t = 0; t < n_tracks; ++t) {
-    ct_mode_position_horizon(xs[t], Ps[t], f_a, f_w, dt, n, m, c, v, HorizonTrig::Kernel);
-    sink -= m.back().x();
-  }
-  const double t3 = thread_cpu_time_us();
-  const double a = (t1 - t0) / n_tracks, b = (t2 - t1) / n_tracks, d = (t3 - t2) / n_tracks;
-  std::printf("CT horizon, 31 samples, CPU per track: generic %.2f us, SoA + libm trig %.2f us "
-              "(%.2fx), SoA + trig_kernel %.2f us (%.2fx) [sink %g]\n", a, b, a / b, d, a / d,
-              sink);
+  const double a = (t1 - t0) / n_tracks, b = (t2 - t1) / n_tracks;
+  std::printf("CT horizon, 31 samples, CPU per track: generic %.2f us, SoA %.2f us (%.2fx) "
+              "[sink %g]\n", a, b, a / b, sink);
   return 0;
 }

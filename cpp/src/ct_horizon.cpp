@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "uvswarm/ct_model.hpp"
-#include "uvswarm/trig_kernel.hpp"
 #include "uvswarm/ukf.hpp"
 
 namespace uvswarm {
@@ -21,18 +20,14 @@ struct SigmaSoA {
 /// One sample of the flow for every sigma point: ModeModel::fx (CT) then the decays, with
 /// exactly its operations (imm.hpp): theta = omega T, S1, S2 of turn_integrals (its closed
 /// form in a loop without branches, which vectorises, its series where it takes it), p += S1 v0 + S2 a0, v = R(theta)(v0 + T a0), a = R(theta) a0, then a *= f_a,
-/// omega *= f_w. The sines and cosines from libm (bitwise the generic horizon) or from
-/// trig_kernel.hpp (within 1 ulp of them).
-void flow(SigmaSoA& X, double T, double f_a, double f_w, HorizonTrig trig) {
+/// omega *= f_w. The sines and cosines from libm, so the result is the generic horizon's bit
+/// for bit.
+void flow(SigmaSoA& X, double T, double f_a, double f_w) {
   double th[kS], c[kS], s[kS];
   for (int i = 0; i < kS; ++i) th[i] = X.w[i] * T;
-  if (trig == HorizonTrig::Kernel) {
-    sincos_many(th, s, c, kS);
-  } else {
-    for (int i = 0; i < kS; ++i) {
-      c[i] = std::cos(th[i]);
-      s[i] = std::sin(th[i]);
-    }
+  for (int i = 0; i < kS; ++i) {
+    c[i] = std::cos(th[i]);
+    s[i] = std::sin(th[i]);
   }
   // turn_integrals (ct_model.hpp): the closed form for every point (an unconditional loop
   // vectorises), then the Taylor series of turn_integrals itself where |theta| < 1e-3
@@ -73,8 +68,7 @@ void flow(SigmaSoA& X, double T, double f_a, double f_w, HorizonTrig trig) {
 
 void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f_w,
                               double dt_s, std::size_t n, std::vector<Vec2>& mean_m,
-                              std::vector<Mat2>& cov_m2, std::vector<Vec2>& mean_v,
-                              HorizonTrig trig) {
+                              std::vector<Mat2>& cov_m2, std::vector<Vec2>& mean_v) {
   const UnscentedKalmanFilter<7> ukf(x, P, SigmaPointParams{});  // validates P, the weights
   const auto S = ukf.sigma_points(x, P);
   const auto& Wm = ukf.Wm();
@@ -93,7 +87,7 @@ void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f
   cov_m2.resize(n);
   mean_v.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0) flow(X, dt_s, f_a, f_w, trig);
+    if (k > 0) flow(X, dt_s, f_a, f_w);
     // the moments as horizon.hpp accumulates them with Eigen (m += Wm_i x_i from zero;
     // c += (Wc_i d) d^T, entry (r, s) = (Wc_i d_r) d_s; then (c + c^T) / 2), scalar
     double m0 = 0.0, m1 = 0.0, u0 = 0.0, u1 = 0.0;

@@ -204,8 +204,7 @@ void turn_track_trajectory_into(const ImmState& s, const TrackManagerParams& p, 
     }
     // the CT flow with the decays, structure of arrays (ct_horizon.hpp: bitwise the generic
     // unscented horizon of horizon.hpp, issue 10)
-    ct_mode_position_horizon(s.x[j], s.P[j], f_a, f_w, dt_s, n, mean[j], cov[j], vel[j],
-                             HorizonTrig::Kernel);
+    ct_mode_position_horizon(s.x[j], s.P[j], f_a, f_w, dt_s, n, mean[j], cov[j], vel[j]);
     const std::vector<double>& t5 = tm.pow5;
     for (std::size_t k = 1; k < n; ++k) {  // white jerk + turn-rate noise, closed form
       const Vec2 v = vel[j][k];

@@ -2,8 +2,7 @@
 /// @brief ct_mode_position_horizon (ct_horizon.hpp, issue 10) equals the generic unscented
 /// horizon of horizon.hpp with the IMM's CT flow and decays bit for bit, on random states
 /// (turn rates from 0 through the series branch |omega T| < 1e-3 to 3 rad/s, random
-/// covariances, decays, sample spacings and lengths), and rejects a bad covariance the same way;
-/// with HorizonTrig::Kernel (trig_kernel.hpp) it stays within 1e-12 relative of it.
+/// covariances, decays, sample spacings and lengths), and rejects a bad covariance the same way.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -47,7 +46,6 @@ int main() {
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int cases = 0, mismatches = 0;
-  double worst_rel = 0.0;  // HorizonTrig::Kernel against the generic (libm) horizon
   for (int trial = 0; trial < 400; ++trial) {
     Vec7 x;
     for (int i = 0; i < 7; ++i) x(i) = 20.0 * g(rng);
@@ -73,18 +71,9 @@ int main() {
     ct_mode_position_horizon(x, P, f_a, f_w, dt, n, m1, c1, v1);
     ++cases;
     if (!(same_bits(m0, m1) && same_bits(c0, c1) && same_bits(v0, v1))) ++mismatches;
-    ct_mode_position_horizon(x, P, f_a, f_w, dt, n, m1, c1, v1, HorizonTrig::Kernel);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double sm = 1.0 + m0[k].norm(), sc = 1e-12 + c0[k].norm(), sv = 1.0 + v0[k].norm();
-      worst_rel = std::max({worst_rel, (m1[k] - m0[k]).norm() / sm, (c1[k] - c0[k]).norm() / sc,
-                            (v1[k] - v0[k]).norm() / sv});
-    }
   }
   EXPECT_TRUE(cases == 400);
   EXPECT_TRUE(mismatches == 0);
-  // the vectorised sines and cosines (within 1 ulp each) move the moments by round-off only
-  std::printf("HorizonTrig::Kernel vs libm: worst relative difference %.3g\n", worst_rel);
-  EXPECT_TRUE(worst_rel < 1e-12);
   if (mismatches) std::cerr << mismatches << " of " << cases << " cases differ\n";
   // outputs are resized, not appended to
   std::vector<Vec2> m(50, Vec2(1, 1)), v;
