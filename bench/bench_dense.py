@@ -9,6 +9,7 @@ a run in which some cooperative drone did not arrive by t_max (3 × straight-lin
     python bench/bench_dense.py                       # default families -> bench/results/dense.json
     python bench/bench_dense.py --cases circle_swap_50 circle_swap_100 --seeds 0
     python bench/bench_dense.py --quick               # small cases only (about a minute)
+    python bench/bench_dense.py --cases circle_swap_50 --loss 0.2 --latency 0.2   # faulty links
 
 Cases are built-in names (``uvswarm.builtins.get``), so any family member can be measured.
 """
@@ -40,10 +41,11 @@ QUICK_CASES = ["circle_swap_8", "circle_swap_16", "random_field_16_s0", "four_wa
                "crossing_90", "circle_swap_8_intruder_v10"]
 
 
-def run_case(name: str, planner: str, seed: int, params: Dict[str, float]) -> Dict[str, Any]:
+def run_case(name: str, planner: str, seed: int, params: Dict[str, float],
+             faults: Dict[str, float] | None = None) -> Dict[str, Any]:
     sc = builtins.get(name)
     t0 = time.perf_counter()
-    kw: Dict[str, Any] = {"record_prediction_errors": False}
+    kw: Dict[str, Any] = {"record_prediction_errors": False, **(faults or {})}
     if params:
         kw["planner_params"] = params
     res = simulate(sc, planner=planner, seed=seed, **kw)
@@ -54,6 +56,7 @@ def run_case(name: str, planner: str, seed: int, params: Dict[str, float]) -> Di
     ms = m.makespan_s
     return {
         "case": name, "planner": planner, "seed": seed, "n_drones": len(sc.drones),
+        "faults": dict(faults or {}),
         "t_max_s": sc.t_max_s, "collisions": m.collisions,
         "obstacle_collisions": m.obstacle_collisions, "min_gap_m": m.min_gap_m,
         "timeout": not m.all_arrived, "n_arrived": m.n_arrived, "makespan_s": ms,
@@ -70,15 +73,18 @@ def main() -> None:
     ap.add_argument("--seeds", nargs="*", type=int, default=[0])
     ap.add_argument("--planner", default="uavf")
     ap.add_argument("--param", nargs="*", default=[], help="planner params NAME=VALUE")
+    ap.add_argument("--loss", type=float, default=0.0, help="message loss probability")
+    ap.add_argument("--latency", type=float, default=0.0, help="message latency [s]")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", default="bench/results/dense.json")
     a = ap.parse_args()
     cases = a.cases or (QUICK_CASES if a.quick else DEFAULT_CASES)
     params = {k: float(v) for k, v in (p.split("=", 1) for p in a.param)}
+    faults = {k: v for k, v in (("loss_prob", a.loss), ("latency_s", a.latency)) if v > 0.0}
     rows: List[Dict[str, Any]] = []
     for name in cases:
         for seed in a.seeds:
-            r = run_case(name, a.planner, seed, params)
+            r = run_case(name, a.planner, seed, params, faults)
             rows.append(r)
             print(f"{name:30s} seed {seed}: collisions {r['collisions']} obst "
                   f"{r['obstacle_collisions']} min gap {r['min_gap_m']:.2f} m timeout "
@@ -93,7 +99,8 @@ def main() -> None:
         "min_gap_m": min(r["min_gap_m"] for r in rows) if rows else None,
         "circle_swap_ratio_median": statistics.median(swaps) if swaps else None,
     }
-    out = {"bench": "dense", "planner": a.planner, "params": params, "summary": summary,
+    out = {"bench": "dense", "planner": a.planner, "params": params, "faults": faults,
+           "summary": summary,
            "rows": rows, "machine": {"python": platform.python_version(),
                                      "cpus": os.cpu_count(), "load": os.getloadavg()}}
     path = Path(a.out)

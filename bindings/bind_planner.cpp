@@ -161,6 +161,8 @@ void bind_inputs(py::module_& m) {
       .def_property("radius_m", [](const PyPlanInput& s) { return s.in.radius_m; }, [](PyPlanInput& s, double v) { s.in.radius_m = v; })
       .def_property("goal_m", [](const PyPlanInput& s) { return s.in.goal_m; }, [](PyPlanInput& s, const Vec2& v) { s.in.goal_m = v; })
       .def_property("limits", [](const PyPlanInput& s) { return s.in.limits; }, [](PyPlanInput& s, const KinematicLimits& v) { s.in.limits = v; })
+      .def_property("self_id", [](const PyPlanInput& s) { return s.in.self_id; }, [](PyPlanInput& s, int v) { s.in.self_id = v; },
+                    "own broadcast id (-1 = unknown; UAVF's right of way, docs §5.19)")
       .def_readwrite("neighbours", &PyPlanInput::neighbours)
       .def_readwrite("obstacles", &PyPlanInput::obstacles)
       .def("set_neighbours_from_arrays",

@@ -19,6 +19,12 @@ void LivenessParams::validate() const {
   check_range("stuck_progress_m", stuck_progress_m, 0.0, 1e3, true, false);
   check_range("recovery_time_s", recovery_time_s, 0.0, 1e3);
   check_range("recovery_turn_rad", recovery_turn_rad, 0.0, kPi);
+  UVSWARM_CHECK(right_of_way >= 0 && right_of_way <= 2,
+                "right_of_way = " << right_of_way << " (allowed: 0, 1 or 2)");
+}
+
+bool has_right_of_way(const LivenessParams& p, bool recovering, int self_id, int other_id) {
+  return p.right_of_way > 0 && recovering && self_id >= 0 && other_id > self_id;
 }
 
 bool update_liveness(const LivenessParams& p, double t_s, double d_goal_m, LivenessMemory& m) {

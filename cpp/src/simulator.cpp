@@ -462,6 +462,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   in.neighbours = &a.tracks_out;
   in.obstacles = &cfg.obstacles;
   in.limits = cfg.limits;
+  in.self_id = cfg.drones[i].id;
   threat_timer.stop();  // minus the estimates and predictions timed inside the loop
   a.prof.ns[detail::kThreat] -=
       a.prof.ns[detail::kTracking] + a.prof.ns[detail::kPrediction] - nested0;

@@ -244,6 +244,16 @@ std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Sce
   return best;
 }
 
+/// Right of way (liveness.hpp rule 5, §5.19): in recovery, cooperative partners of larger id
+/// leave the soft terms (time to contact, passing side) and, with right_of_way = 2, the
+/// histogram stops pruning; the braking tubes and the hard checks stay as they are.
+void apply_right_of_way(const LivenessParams& L, bool recovering, int self_id, Scene& sc) {
+  if (!recovering || L.right_of_way == 0) return;
+  for (std::size_t j = 0; j < sc.nb_id.size(); ++j)
+    if (sc.nb_coop[j] && has_right_of_way(L, recovering, self_id, sc.nb_id[j])) sc.nb_soft[j] = 0;
+  if (L.right_of_way == 2) std::fill(sc.masked.begin(), sc.masked.end(), std::uint8_t(0));
+}
+
 }  // namespace
 
 PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
@@ -280,6 +290,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     return out;
   }
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
+  apply_right_of_way(P.live, recovering, in.self_id, sc);
   // §5.13: the smooth set (jerk-limited speeds, ramped turns) after the seed's, which pays
   // w_rough — not while stuck (recovery: the seed's set alone); n_seed = the seed's candidates
   // (the braking fallback uses only those)

@@ -80,6 +80,9 @@ const std::vector<Spec>& uavf_specs() {
       UAVF_PARAM("recovery_time_s", live.recovery_time_s, 0, 1e3, false, "recovery length [s]"),
       UAVF_PARAM("recovery_turn_rad", live.recovery_turn_rad, 0, kPi, false,
                  "goal bearing rotated right during recovery [rad]"),
+      UAVF_PARAM("right_of_way", live.right_of_way, 0, 2, true,
+                 "in recovery skip larger-id neighbours in the soft terms: 0 off, 1 TTC and "
+                 "side, 2 also the histogram pruning (docs 5.19)"),
       UAVF_PARAM("commit", commit.mode, 0, 2, true,
                  "plan commitment: 0 off, 1 while a neighbour threatens, 2 always (docs 5.9)"),
       UAVF_PARAM("commit_margin", commit.margin, 0, 100, false,

@@ -224,6 +224,8 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
     sc.nb_paths.push_back(SampledPath{0.0, dt, pts});
     sc.nb_radius.push_back(nb.radius_m);
     sc.nb_coop.push_back(hard_nc ? 0 : 1);
+    sc.nb_id.push_back(nb.id);
+    sc.nb_soft.push_back(1);
     sc.nb_extra.push_back(extra);
     sc.nb_bound.push_back(bounding_circle(sc.nb_paths.back(),
                                           nb.radius_m + *std::max_element(extra.begin(), extra.end())));
@@ -275,7 +277,7 @@ void horizon_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
       t_all = std::min(t_all, t);
       continue;
     }
-    if (!may_overlap(bc, sc.nb_bound[j])) continue;
+    if (!may_overlap(bc, sc.nb_bound[j]) || (coop && !sc.nb_soft[j])) continue;
     double t = HUGE_VAL;
     if (fcl) {
       const auto r = first_contact_time(path, ra, sc.nb_paths[j], sc.nb_radius[j], sc.nb_extra[j],
@@ -336,7 +338,7 @@ int wrong_side(const UavfParams& P, const PlanInput& in, const Scene& sc, const 
   const int n = n_samples < 0 ? int(path.p_m.size()) : std::min(n_samples, int(path.p_m.size()));
   if (n < 2) return 0;
   for (std::size_t j = 0; j < sc.nb_paths.size(); ++j) {
-    if (!may_overlap(bc, sc.nb_bound[j])) continue;
+    if (!may_overlap(bc, sc.nb_bound[j]) || !sc.nb_soft[j]) continue;
     int side = 0;
     const double d = closest_approach_side(path.p_m.data(), sc.nb_paths[j].p_m.data(),
                                            std::min(n, int(sc.nb_paths[j].p_m.size())), side);

@@ -30,6 +30,8 @@ struct Scene {
   std::vector<std::vector<double>> nb_extra;
   std::vector<BoundingCircle> nb_bound;  ///< partner path + radius + max extra
   std::vector<std::uint8_t> nb_coop;     ///< 0: hard horizon check (close UV-only track)
+  std::vector<int> nb_id;                ///< the partner's broadcast / track id
+  std::vector<std::uint8_t> nb_soft;     ///< 0: not in the soft terms (right of way, §5.19)
   // braking tubes of cooperative neighbours at t_now + k·dt (plant period), k < n_brake
   int n_brake = 0;
   std::vector<std::vector<Vec2>> tube_c;

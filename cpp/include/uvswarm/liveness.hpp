@@ -39,6 +39,9 @@ struct LivenessParams {
   double stuck_progress_m = 1.0;    ///< progress that resets the stuck timer [m], (0, 1e3]
   double recovery_time_s = 3.0;     ///< length of a recovery [s], [0, 1e3]
   double recovery_turn_rad = 1.0;   ///< goal bearing rotated right by this in recovery, [0, pi]
+  int right_of_way = 2;             ///< rule 5 (§5.19): 0 off; 1 in recovery the soft terms
+                                    ///< skip cooperative neighbours of larger id; 2 also the
+                                    ///< histogram pruning, {0, 1, 2}
   void validate() const;
 };
 
@@ -54,6 +57,12 @@ struct LivenessMemory {
 /// while the drone is in recovery (a recovery starts when no progress was made for
 /// stuck_time_s, and the timer restarts when it ends).
 bool update_liveness(const LivenessParams& p, double t_s, double d_goal_m, LivenessMemory& m);
+
+/// Right of way (rule 5, §5.19): true when the own drone, in recovery, leaves a cooperative
+/// neighbour out of its soft terms — the neighbour's broadcast id is larger than the own one
+/// (a strict total order every drone evaluates the same way from the ids it receives). Both
+/// ids must be known (>= 0); the hard checks are never affected.
+bool has_right_of_way(const LivenessParams& p, bool recovering, int self_id, int other_id);
 
 /// Index of the first roll-out sample from which the path has passed within tol_m of the goal:
 /// the smallest k >= 1 whose segment (k-1, k) comes within tol_m of goal (n_samples when never;

@@ -54,6 +54,9 @@ struct PlanInput {
   const std::vector<NeighbourTrack>* neighbours = nullptr;  ///< may be null = none
   const Obstacles* obstacles = nullptr;                       ///< may be null = none
   KinematicLimits limits;
+  /// Own id, as broadcast in the state messages (NeighbourTrack::id of the others); -1 =
+  /// unknown. UAVF's right-of-way rule (liveness.hpp rule 5) orders drones by it.
+  int self_id = -1;
 };
 
 enum class PlanStatus { Ok = 0, NoFeasibleCandidate = 1, EmergencyStop = 2, GoalReached = 3 };
