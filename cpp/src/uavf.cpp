@@ -219,7 +219,8 @@ std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Sce
   const bool at_rest = v_lo <= v_rest && in.self.v_mps <= v_rest;
   std::size_t best = 0;
   FallbackKey best_key;
-  const Vec2 escape = at_rest ? escape_direction(sc, in.self.p_m) : Vec2(0.0, 0.0);
+  const Vec2 escape = at_rest ? escape_direction(sc, in.self.p_m, in.radius_m + P.hist.safety_margin_m)
+                              : Vec2(0.0, 0.0);
   for (std::size_t i = 0; i < cands.size() && (at_rest || cands[i].v_mps == v_lo); ++i) {
     const double w = cands[i].omega_cmd_radps;  // the first period's turn rate
     const double v = cands[i].v_mps;
@@ -355,8 +356,10 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   if (chosen != -1) {
     out.diag.candidates_feasible = 1;
     out.status = chosen_free ? PlanStatus::Ok : PlanStatus::NoFeasibleCandidate;
-  } else if (t_evade >= 0.0) {  // braking-safe, but a close non-cooperative track conflicts:
-    // the latest contact, among those within kTtcTie_s of it the cheapest (order)
+  } else if (t_evade > kTtcTie_s) {  // braking-safe, but a close non-cooperative track
+    // conflicts: the latest contact, among those within kTtcTie_s of it the cheapest (order).
+    // When every evasion is in contact at once (a close start before the link is up, §5.19)
+    // the cheapest is no evasion — it may close in: the braking fallback's depth order decides.
     for (std::size_t idx : order)
       if (chosen < 0 && evade_t[idx] >= 0.0 && evade_t[idx] >= t_evade - kTtcTie_s)
         chosen = long(idx);

@@ -30,8 +30,15 @@ double noncoop_depth(const UavfParams& P, const PlanInput& in, const Scene& sc,
   return depth;
 }
 
-Vec2 escape_direction(const Scene& sc, const Vec2& p_m) {
+Vec2 escape_direction(const Scene& sc, const Vec2& p_m, double ra_m) {
   Vec2 e(0.0, 0.0);
+  for (std::size_t j = 0; ra_m >= 0.0 && j < sc.nb_paths.size(); ++j) {
+    if (sc.nb_coop[j] != 0 || sc.nb_paths[j].p_m.empty()) continue;
+    const Vec2 away = p_m - sc.nb_paths[j].p_m[0];
+    const double d = away.norm();
+    const double R = ra_m + sc.nb_radius[j] + sc.nb_extra[j][0];
+    if (d < R && d >= 1e-9) e += (R - d) / d * away;
+  }
   for (std::size_t j = 0; j < sc.tube_c.size(); ++j) {
     if (sc.tube_c[j].empty()) continue;
     const Vec2 away = p_m - sc.tube_c[j][0];

@@ -25,7 +25,9 @@ double noncoop_depth(const UavfParams& P, const PlanInput& in, const Scene& sc,
 /// Direction [unit vector, or zero] in which a drone at p_m leaves the braking tubes it is
 /// inside of: the sum over those tubes (|p - c_j0| below the tube's largest radius) of the unit
 /// vector away from the tube's centre, weighted by how deep p lies inside the largest radius.
-Vec2 escape_direction(const Scene& sc, const Vec2& p_m);
+/// With ra_m >= 0 (own radius + safety margin) also the hard discs of the non-cooperative
+/// partners at sample 0 (radius ra_m + r_nb + extra_0; §5.19: close starts before the link).
+Vec2 escape_direction(const Scene& sc, const Vec2& p_m, double ra_m = -1.0);
 
 /// One option of a fallback: first contact t_s [s] (+inf = none), penetration depth_m [m],
 /// escape = cosine between the heading after the first period and escape_direction (0 when
