@@ -224,7 +224,8 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
     sc.nb_paths.push_back(SampledPath{0.0, dt, pts});
     sc.nb_radius.push_back(nb.radius_m);
     sc.nb_coop.push_back(hard_nc ? 0 : 1);
-    sc.nb_id.push_back(nb.id);
+    // the id of a drone that never sent an authenticated message is not trusted (right of way)
+    sc.nb_id.push_back(std::isfinite(nb.msg_age_s) ? nb.id : -1);
     sc.nb_soft.push_back(1);
     sc.nb_extra.push_back(extra);
     sc.nb_bound.push_back(bounding_circle(sc.nb_paths.back(),

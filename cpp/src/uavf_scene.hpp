@@ -30,7 +30,7 @@ struct Scene {
   std::vector<std::vector<double>> nb_extra;
   std::vector<BoundingCircle> nb_bound;  ///< partner path + radius + max extra
   std::vector<std::uint8_t> nb_coop;     ///< 0: hard horizon check (close UV-only track)
-  std::vector<int> nb_id;                ///< the partner's broadcast / track id
+  std::vector<int> nb_id;                ///< the partner's broadcast id (-1: never sent one)
   std::vector<std::uint8_t> nb_soft;     ///< 0: not in the soft terms (right of way, §5.19)
   // braking tubes of cooperative neighbours at t_now + k·dt (plant period), k < n_brake
   int n_brake = 0;

@@ -21,6 +21,15 @@
 ///     a drone approaching its goal sees its straight roll-out overshoot into the neighbours
 ///     that arrive next to it and orbits the goal for seconds. The hard checks (braking tubes,
 ///     non-cooperative tracks) still use the whole path.
+///  5. Right of way (§5.19): while a drone is in recovery (rule 3), the soft terms (time to
+///     contact, passing side; with right_of_way = 2 also the histogram pruning) leave out every
+///     cooperative neighbour whose broadcast id is larger than its own. The ids form a strict
+///     total order every drone evaluates identically, so in any set of drones that wait for
+///     each other the one with the smallest id sees none of the others in its soft terms and
+///     moves on the hard checks alone; the others keep yielding to it. A frozen ring (every
+///     drone at rest because every moving candidate conflicts with neighbours that rest too)
+///     cannot persist. The hard checks (braking tubes, close UV-only tracks) are unchanged, so
+///     the safety argument of §5.7 is untouched.
 #include "uvswarm/types.hpp"
 
 namespace uvswarm {
