@@ -219,7 +219,8 @@ std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Sce
   const bool at_rest = v_lo <= v_rest && in.self.v_mps <= v_rest;
   std::size_t best = 0;
   FallbackKey best_key;
-  const Vec2 escape = at_rest ? escape_direction(sc, in.self.p_m) : Vec2(0.0, 0.0);
+  const Vec2 escape = at_rest ? escape_direction(sc, in.self.p_m, in.radius_m + P.hist.safety_margin_m)
+                              : Vec2(0.0, 0.0);
   for (std::size_t i = 0; i < cands.size() && (at_rest || cands[i].v_mps == v_lo); ++i) {
     const double w = cands[i].omega_cmd_radps;  // the first period's turn rate
     const double v = cands[i].v_mps;
@@ -242,6 +243,16 @@ std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Sce
     }
   }
   return best;
+}
+
+/// Right of way (liveness.hpp rule 5, §5.19): in recovery, cooperative partners of larger id
+/// leave the soft terms (time to contact, passing side) and, with right_of_way = 2, the
+/// histogram stops pruning; the braking tubes and the hard checks stay as they are.
+void apply_right_of_way(const LivenessParams& L, bool recovering, int self_id, Scene& sc) {
+  if (!recovering || L.right_of_way == 0) return;
+  for (std::size_t j = 0; j < sc.nb_id.size(); ++j)
+    if (sc.nb_coop[j] && has_right_of_way(L, recovering, self_id, sc.nb_id[j])) sc.nb_soft[j] = 0;
+  if (L.right_of_way == 2) std::fill(sc.masked.begin(), sc.masked.end(), std::uint8_t(0));
 }
 
 }  // namespace
@@ -280,6 +291,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
     return out;
   }
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
+  apply_right_of_way(P.live, recovering, in.self_id, sc);
   // §5.13: the smooth set (jerk-limited speeds, ramped turns) after the seed's, which pays
   // w_rough — not while stuck (recovery: the seed's set alone); n_seed = the seed's candidates
   // (the braking fallback uses only those)
@@ -344,8 +356,10 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   if (chosen != -1) {
     out.diag.candidates_feasible = 1;
     out.status = chosen_free ? PlanStatus::Ok : PlanStatus::NoFeasibleCandidate;
-  } else if (t_evade >= 0.0) {  // braking-safe, but a close non-cooperative track conflicts:
-    // the latest contact, among those within kTtcTie_s of it the cheapest (order)
+  } else if (t_evade > kTtcTie_s) {  // braking-safe, but a close non-cooperative track
+    // conflicts: the latest contact, among those within kTtcTie_s of it the cheapest (order).
+    // When every evasion is in contact at once (a close start before the link is up, §5.19)
+    // the cheapest is no evasion — it may close in: the braking fallback's depth order decides.
     for (std::size_t idx : order)
       if (chosen < 0 && evade_t[idx] >= 0.0 && evade_t[idx] >= t_evade - kTtcTie_s)
         chosen = long(idx);

@@ -21,6 +21,15 @@
 ///     a drone approaching its goal sees its straight roll-out overshoot into the neighbours
 ///     that arrive next to it and orbits the goal for seconds. The hard checks (braking tubes,
 ///     non-cooperative tracks) still use the whole path.
+///  5. Right of way (§5.19): while a drone is in recovery (rule 3), the soft terms (time to
+///     contact, passing side; with right_of_way = 2 also the histogram pruning) leave out every
+///     cooperative neighbour whose broadcast id is larger than its own. The ids form a strict
+///     total order every drone evaluates identically, so in any set of drones that wait for
+///     each other the one with the smallest id sees none of the others in its soft terms and
+///     moves on the hard checks alone; the others keep yielding to it. A frozen ring (every
+///     drone at rest because every moving candidate conflicts with neighbours that rest too)
+///     cannot persist. The hard checks (braking tubes, close UV-only tracks) are unchanged, so
+///     the safety argument of §5.7 is untouched.
 #include "uvswarm/types.hpp"
 
 namespace uvswarm {
@@ -39,6 +48,9 @@ struct LivenessParams {
   double stuck_progress_m = 1.0;    ///< progress that resets the stuck timer [m], (0, 1e3]
   double recovery_time_s = 3.0;     ///< length of a recovery [s], [0, 1e3]
   double recovery_turn_rad = 1.0;   ///< goal bearing rotated right by this in recovery, [0, pi]
+  int right_of_way = 2;             ///< rule 5 (§5.19): 0 off; 1 in recovery the soft terms
+                                    ///< skip cooperative neighbours of larger id; 2 also the
+                                    ///< histogram pruning, {0, 1, 2}
   void validate() const;
 };
 
@@ -54,6 +66,12 @@ struct LivenessMemory {
 /// while the drone is in recovery (a recovery starts when no progress was made for
 /// stuck_time_s, and the timer restarts when it ends).
 bool update_liveness(const LivenessParams& p, double t_s, double d_goal_m, LivenessMemory& m);
+
+/// Right of way (rule 5, §5.19): true when the own drone, in recovery, leaves a cooperative
+/// neighbour out of its soft terms — the neighbour's broadcast id is larger than the own one
+/// (a strict total order every drone evaluates the same way from the ids it receives). Both
+/// ids must be known (>= 0); the hard checks are never affected.
+bool has_right_of_way(const LivenessParams& p, bool recovering, int self_id, int other_id);
 
 /// Index of the first roll-out sample from which the path has passed within tol_m of the goal:
 /// the smallest k >= 1 whose segment (k-1, k) comes within tol_m of goal (n_samples when never;
