@@ -9,6 +9,7 @@
 #include <random>
 
 #include "uvswarm/ct_horizon.hpp"
+#include "uvswarm/ct_horizon_generic.hpp"
 #include "uvswarm/horizon.hpp"
 #include "uvswarm/imm.hpp"
 #include "uvswarm/thread_clock.hpp"
@@ -33,21 +34,12 @@ int main(int argc, char** argv) {
   }
   const double f_a = std::exp(-0.2), f_w = std::exp(-0.2), dt = 0.1;
   const std::size_t n = 31;
-  const ModeModel ct{ModeKind::CT, 0.3, 2.0};
   std::vector<Vec2> m, v;
   std::vector<Mat2> c;
   double sink = 0.0;
   const double t0 = thread_cpu_time_us();
   for (int t = 0; t < n_tracks; ++t) {
-    unscented_position_horizon<7>(
-        xs[t], Ps[t],
-        [&](const Vec7& s, double T) {
-          Vec7 y = ct.fx(s, T);
-          y.segment<2>(4) *= f_a;
-          y(6) *= f_w;
-          return y;
-        },
-        dt, n, SigmaPointParams{}, m, c, &v);
+    ct_mode_position_horizon_generic(xs[t], Ps[t], f_a, f_w, dt, n, m, c, v);
     sink += m.back().x();
   }
   const double t1 = thread_cpu_time_us();

@@ -11,6 +11,7 @@
 
 #include "check_test.hpp"
 #include "uvswarm/ct_horizon.hpp"
+#include "uvswarm/ct_horizon_generic.hpp"
 #include "uvswarm/horizon.hpp"
 #include "uvswarm/imm.hpp"
 
@@ -27,16 +28,7 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 /// The reference: horizon.hpp's generic template with the closure imm_tracker.cpp used.
 void reference(const Vec7& x, const Mat7& P, double f_a, double f_w, double dt, std::size_t n,
                std::vector<Vec2>& m, std::vector<Mat2>& c, std::vector<Vec2>& v) {
-  const ModeModel ct{ModeKind::CT, 0.3, 2.0};
-  unscented_position_horizon<7>(
-      x, P,
-      [&](const Vec7& s, double T) {
-        Vec7 y = ct.fx(s, T);
-        y.segment<2>(4) *= f_a;
-        y(6) *= f_w;
-        return y;
-      },
-      dt, n, SigmaPointParams{}, m, c, &v);
+  ct_mode_position_horizon_generic(x, P, f_a, f_w, dt, n, m, c, v);
 }
 
 }  // namespace
