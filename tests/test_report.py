@@ -77,6 +77,9 @@ def test_markdown_has_seed_columns_ours_and_verdicts(s1_metrics):
     assert "-3.02 % of 570 m is 553 m" in md
     assert "**does not hold**" in md and "*seed* UKF" in md
     assert "| Relative distance [m] | 2.00 ± 0.00 | *3.07* |" in md  # fake UAVF err_dist = 2
+    # the seed claims point to where they are checked beyond the seed scenarios, once
+    claims_at = md.index("## Seed claims checked against our runs")
+    assert md.count("--spec fair") == 1 and md.index("--spec fair") > claims_at
 
 
 def test_write_report_strict_json(tmp_path, s1_metrics):

@@ -48,6 +48,14 @@ SENSITIVITY_NOTE: dict[str, str] = {
                   "sensitivity`): the percentages against VFH* measure that lock."),
 }
 
+#: Printed under the seed claims: where they are checked beyond the seed's two scenarios.
+BEYOND_SEED_NOTE = ("Beyond the seed scenarios: `uvswarm campaign --spec fair --out runs/fair` runs "
+                    "every planner on the same 500 random encounters of 2-16 drones (head-on, "
+                    "crossing, overtaking, circle swaps, four-way, dense fields, obstacles); its "
+                    "safety.md gives success, contacts, timeouts, min gaps, makespan and path "
+                    "ratios and turn-rate / jerk RMS per family and planner (docs/algorithm.md "
+                    "§6.5). A smoothness gain here that is lost there is not a general claim.")
+
 #: Column definitions printed under the table header (table.md is read without the code).
 DEFINITIONS = (
     "*Min gap* = smallest surface gap between two flying drones (centre distance minus both "
@@ -325,6 +333,8 @@ def render_markdown(rows: Sequence[dict[str, Any]], meta: Mapping[str, Any] | No
             mark = "holds" if c["holds"] else "**does not hold**"
             out.append(f"- {c['scenario']}: {c['claim']} — {mark} ({c['detail']})")
         out.append("")
+        if head.startswith("Seed claims"):
+            out += [BEYOND_SEED_NOTE, ""]
     return "\n".join(out).rstrip("\n") + "\n"
 
 
