@@ -30,23 +30,27 @@ double noncoop_depth(const UavfParams& P, const PlanInput& in, const Scene& sc,
   return depth;
 }
 
+namespace {
+
+/// Adds to e the push out of a disc (centre c, radius R) on p: (R - d)/d (p - c) while
+/// 1e-9 <= d = |p - c| < R, else nothing.
+void add_push_out(const Vec2& p_m, const Vec2& c_m, double R_m, Vec2& e) {
+  const Vec2 away = p_m - c_m;
+  const double d = away.norm();
+  if (d < R_m && d >= 1e-9) e += (R_m - d) / d * away;
+}
+
+}  // namespace
+
 Vec2 escape_direction(const Scene& sc, const Vec2& p_m, double ra_m) {
   Vec2 e(0.0, 0.0);
-  for (std::size_t j = 0; ra_m >= 0.0 && j < sc.nb_paths.size(); ++j) {
-    if (sc.nb_coop[j] != 0 || sc.nb_paths[j].p_m.empty()) continue;
-    const Vec2 away = p_m - sc.nb_paths[j].p_m[0];
-    const double d = away.norm();
-    const double R = ra_m + sc.nb_radius[j] + sc.nb_extra[j][0];
-    if (d < R && d >= 1e-9) e += (R - d) / d * away;
-  }
-  for (std::size_t j = 0; j < sc.tube_c.size(); ++j) {
-    if (sc.tube_c[j].empty()) continue;
-    const Vec2 away = p_m - sc.tube_c[j][0];
-    const double d = away.norm();
-    const double R = *std::max_element(sc.tube_R[j].begin(), sc.tube_R[j].end());
-    if (d >= R || d < 1e-9) continue;
-    e += (R - d) / d * away;
-  }
+  for (std::size_t j = 0; ra_m >= 0.0 && j < sc.nb_paths.size(); ++j)
+    if (sc.nb_coop[j] == 0 && !sc.nb_paths[j].p_m.empty())
+      add_push_out(p_m, sc.nb_paths[j].p_m[0], ra_m + sc.nb_radius[j] + sc.nb_extra[j][0], e);
+  for (std::size_t j = 0; j < sc.tube_c.size(); ++j)
+    if (!sc.tube_c[j].empty())
+      add_push_out(p_m, sc.tube_c[j][0],
+                   *std::max_element(sc.tube_R[j].begin(), sc.tube_R[j].end()), e);
   const double n = e.norm();
   return n > 1e-12 ? Vec2(e / n) : Vec2(0.0, 0.0);
 }
