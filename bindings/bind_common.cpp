@@ -56,7 +56,10 @@ static void bind_kinematics(py::module_& m) {
       },
       py::arg("limits"), py::arg("v_now_mps"), py::arg("dt_s"), py::arg("v_cmd_mps"),
       py::arg("omega_cmd_radps"), "Feasible (v, omega) nearest to the command under the limits.");
-  m.def("wrap_angle", &wrap_angle, py::arg("angle_rad"), "Wrap to (-pi, pi].");
+  m.def("wrap_angle", [](double angle_rad) {
+        check_finite("angle_rad", angle_rad);
+        return wrap_angle(angle_rad);
+      }, py::arg("angle_rad"), "Wrap to (-pi, pi].");
 }
 
 static void bind_obstacles(py::module_& m) {

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "bind_util.hpp"
+#include "uvswarm/check.hpp"
 #include "uvswarm/ct_model.hpp"
 #include "uvswarm/imm.hpp"
 #include "uvswarm/intent.hpp"
@@ -19,6 +21,7 @@
 
 namespace py = pybind11;
 using namespace uvswarm;
+using uvswarm_py::check_all_finite;
 
 namespace {
 
@@ -82,10 +85,20 @@ void bind_polar(py::module_& m, const char* name, const char* doc) {
            py::arg("observers") = RowMat(0, 2), "predict(dt) + update per row; final x.");
   const std::string lower = name;
   m.def((std::string(Model::kN == 5 ? "ctrv" : "ctra") + "_fx").c_str(),
-        [](const VecN& x, double T) { return VecN(Model::fx(x, T)); }, py::arg("x"), py::arg("T"),
+        [](const VecN& x, double T) {
+          check_all_finite("x", x);
+          check_nonnegative("T", T);
+          return VecN(Model::fx(x, T));
+        }, py::arg("x"), py::arg("T"),
         "Exact arc transition over T.");
   m.def((std::string(Model::kN == 5 ? "ctrv" : "ctra") + "_Q").c_str(),
-        [](const VecN& x, double T, double qa, double qy) { return MatN(Model::Q(x, T, qa, qy)); },
+        [](const VecN& x, double T, double qa, double qy) {
+          check_all_finite("x", x);
+          check_nonnegative("T", T);
+          check_nonnegative("q_acc", qa);
+          check_nonnegative("q_yaw", qy);
+          return MatN(Model::Q(x, T, qa, qy));
+        },
         py::arg("x"), py::arg("T"), py::arg("q_acc"), py::arg("q_yaw"));
 }
 
@@ -152,11 +165,14 @@ void bind_imm(py::module_& m) {
            py::arg("z"), py::arg("R"), py::arg("kind"), py::arg("dt"), py::arg("Pi"),
            py::arg("observers") = RowMat(0, 2));
   m.def("mode_fx", [](const std::string& kind, const Vec7& x, double T) {
+        check_all_finite("x", x);
+        check_nonnegative("T", T);
         return Vec7(ModeModel{parse_kind(kind), 1.0, 1.0}.fx(x, T));
       }, py::arg("kind"), py::arg("x"), py::arg("T"), "Common-state mode transition over T.");
   m.def("mode_Q", [](const std::string& kind, double T, double q_jerk, double q_omega) {
         ModeModel mm{parse_kind(kind), q_jerk, q_omega};
         mm.validate();
+        check_nonnegative("T", T);
         return Mat7(mm.Q(T));
       }, py::arg("kind"), py::arg("T"), py::arg("q_jerk"), py::arg("q_omega"));
   m.def("mode_transition", [](const std::vector<double>& tau, double dt) {
@@ -170,8 +186,16 @@ void bind_predict(py::module_& m) {
   bind_polar<CtrvModel>(m, "CtrvUkf", "Polar CTRV UKF, x = [px, py, v, theta, omega].");
   bind_polar<CtraModel>(m, "CtraUkf", "Polar CTRA UKF, x = [px, py, v, theta, omega, a].");
   bind_imm(m);
-  m.def("turn_duration_s", &turn_duration_s, py::arg("direction_rad"), py::arg("heading_rad"),
-        py::arg("omega_radps"), py::arg("max_s"));
+  m.def("turn_duration_s",
+        [](double direction_rad, double heading_rad, double omega_radps, double max_s) {
+          check_finite("direction_rad", direction_rad);
+          check_finite("heading_rad", heading_rad);
+          check_finite("omega_radps", omega_radps);
+          check_nonnegative("max_s", max_s);
+          return turn_duration_s(direction_rad, heading_rad, omega_radps, max_s);
+        },
+        py::arg("direction_rad"), py::arg("heading_rad"), py::arg("omega_radps"),
+        py::arg("max_s"), "Time to turn from heading to direction at omega, capped at max_s.");
   m.def("predict_along_intent",
         [](const Vec2& p, double heading, double t_msg, const Intent& in, double t0, double horizon,
            double dt, double pos_sigma_m, double q_dev) {
