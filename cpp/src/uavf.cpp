@@ -36,10 +36,10 @@ struct GoalRef {
 /// Preferred speed of a decision (§5.4 with §5.17): the braking-limited approach speed, and at
 /// most arrival_omega_radps · r near the goal, r = d / (2 sin min(|e|, π/2)) the radius of the
 /// arc from the current pose through the goal (e: heading error to the goal).
-double decision_speed(const UavfParams& P, const PlanInput& in) {
+double decision_speed(const UavfParams& P, const PlanInput& in, double v_cruise_mps) {
   const Vec2 to_goal = in.goal_m - in.self.p_m;
   const double d_goal = to_goal.norm();
-  const double v = preferred_speed(d_goal, P.v_cruise_mps, P.goal_tolerance_m, in.limits);
+  const double v = preferred_speed(d_goal, v_cruise_mps, P.goal_tolerance_m, in.limits);
   if (!(P.arrival_omega_radps > 0.0) || d_goal <= P.goal_tolerance_m) return v;
   const double e = std::abs(
       wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - in.self.heading_rad));
@@ -49,10 +49,12 @@ double decision_speed(const UavfParams& P, const PlanInput& in) {
   return std::clamp(std::min(v, v_turn), in.limits.v_min_mps, in.limits.v_max_mps);
 }
 
-GoalRef goal_ref(const UavfParams& P, const PlanInput& in, double goal_rot_rad) {
+GoalRef goal_ref(const UavfParams& P, const PlanInput& in, double goal_rot_rad,
+                 double v_cruise_mps) {
   return {std::atan2(in.goal_m.y() - in.self.p_m.y(), in.goal_m.x() - in.self.p_m.x()) +
               goal_rot_rad,
-          decision_speed(P, in), SmoothRef{}};  // smooth: set by plan() from the planner memory
+          decision_speed(P, in, v_cruise_mps),
+          SmoothRef{}};  // smooth: set by plan() from the planner memory
 }
 
 /// B(c) of one candidate over its turn-rate profile (§5.4, §5.7) and whether its direction is
@@ -292,6 +294,11 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   }
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
   apply_right_of_way(P.live, recovering, in.self_id, sc);
+  // §5.20: the roundabout offset of sigma_t's reference bearing and the free-flow cruise speed
+  // (soft: only the ranking of braking-safe candidates); a recovery overrides both
+  const FlowDecision flow = recovering ? FlowDecision{} : flow_decision(
+      P.flow, in, std::max(1.0, decision_speed(P, in, P.v_cruise_mps)), P.brake.coop_msg_age_s);
+  const double v_cruise = flow_cruise_speed(P.flow, flow, P.v_cruise_mps, recovering);
   // §5.13: the smooth set (jerk-limited speeds, ramped turns) after the seed's, which pays
   // w_rough — not while stuck (recovery: the seed's set alone); n_seed = the seed's candidates
   // (the braking fallback uses only those)
@@ -299,10 +306,11 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
       recovering ? cands.size()
                  : add_smooth_set(decision_profile(P.profile, in), in.self, in.limits, in.dt_s, P.cand,
                                   smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
-                                  decision_speed(P, in), cands);
+                                  decision_speed(P, in, v_cruise), cands);
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
-  GoalRef g = goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : 0.0);
+  GoalRef g =
+      goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : -flow.rotation_rad, v_cruise);
   g.smooth = smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s);
   g.smooth.off = sc.emergency;
   std::vector<Scored> sc_c;

@@ -87,6 +87,24 @@ const std::vector<Spec>& uavf_specs() {
       UAVF_PARAM("right_of_way", live.right_of_way, 0, 2, true,
                  "in recovery skip larger-id neighbours in the soft terms: 0 off, 1 TTC and "
                  "side, 2 also the histogram pruning (docs 5.19)"),
+      UAVF_PARAM("flow_rule", flow.enabled, 0, 1, true,
+                 "1: roundabout offset of the goal bearing from crossing traffic (docs 5.20)"),
+      UAVF_PARAM("flow_lookahead_s", flow.lookahead_s, 1e-3, 60, false,
+                 "flow rule: straight-line conflicts up to this far ahead [s]"),
+      UAVF_PARAM("flow_clearance_m", flow.clearance_m, 0, 100, false,
+                 "flow rule: conflict when the miss is below the radii + this [m]"),
+      UAVF_PARAM("flow_radius_m", flow.radius_m, 0, 1e3, false,
+                 "flow rule: smallest roundabout radius [m]"),
+      UAVF_PARAM("flow_spacing_m", flow.spacing_m, 0, 100, false,
+                 "flow rule: roundabout room per conflicting drone [m]"),
+      UAVF_PARAM("flow_radius_max_m", flow.radius_max_m, 0, 1e4, false,
+                 "flow rule: largest roundabout radius [m]"),
+      UAVF_PARAM("flow_cos_max", flow.cos_max, -1, 1, false,
+                 "flow rule: only traffic at more than acos(this) to the own goal line"),
+      UAVF_PARAM("flow_max_rad", flow.max_rad, 0, kPi, false,
+                 "flow rule: largest right rotation of the goal bearing [rad]"),
+      UAVF_PARAM("flow_free_cruise_mps", flow.free_cruise_mps, 0, 100, false,
+                 "flow rule: cruise speed while no track conflicts with the goal line; 0 = off"),
       UAVF_PARAM("commit", commit.mode, 0, 2, true,
                  "plan commitment: 0 off, 1 while a neighbour threatens, 2 always (docs 5.9)"),
       UAVF_PARAM("commit_margin", commit.margin, 0, 100, false,
@@ -160,6 +178,7 @@ void UavfParams::validate() const {
   commit.validate();
   smooth.validate();
   profile.validate();
+  flow.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

@@ -10,6 +10,7 @@
 #include "uvswarm/candidates.hpp"
 #include "uvswarm/commitment.hpp"
 #include "uvswarm/cost.hpp"
+#include "uvswarm/flow_rule.hpp"
 #include "uvswarm/histogram.hpp"
 #include "uvswarm/jerk_profile.hpp"
 #include "uvswarm/liveness.hpp"
@@ -52,6 +53,7 @@ struct UavfParams {
   CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
   SmoothParams smooth;             ///< command smoothness between decisions (smoothing.hpp, §5.10)
   JerkProfileParams profile;       ///< smooth candidate set tried first (jerk_profile.hpp, §5.13)
+  FlowParams flow;                 ///< roundabout flow rule (flow_rule.hpp, §5.20)
   void validate() const;
 };
 
