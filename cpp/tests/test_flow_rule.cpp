@@ -35,6 +35,7 @@ PlanInput input_at_origin(const std::vector<NeighbourTrack>& nbs, Vec2 goal = Ve
 
 void test_head_on_closed_form() {
   FlowParams p;
+  p.enabled = 1;
   const std::vector<NeighbourTrack> nbs{coop(3, Vec2(40.0, 0.0), Vec2(-8.0, 0.0))};
   const FlowDecision d = flow_decision(p, input_at_origin(nbs), 8.0, 1.5);
   // t* = 40 / 16 = 2.5 s, conflict point L = 8 · 2.5 = 20 m ahead, miss 0 (fade 1),
@@ -53,6 +54,7 @@ void test_head_on_closed_form() {
 
 void test_fade_and_no_conflict() {
   FlowParams p;
+  p.enabled = 1;
   const double m_c = 0.5 + 0.5 + p.clearance_m;
   // passing 3 m to the side: miss 3 < m_c, fade 2(1 − 3/m_c)
   const std::vector<NeighbourTrack> side{coop(1, Vec2(40.0, 3.0), Vec2(-8.0, 0.0))};
@@ -77,6 +79,7 @@ void test_fade_and_no_conflict() {
 
 void test_unauthenticated_gains_nothing() {
   FlowParams p;
+  p.enabled = 1;
   p.free_cruise_mps = 10.0;
   NeighbourTrack uv = coop(7, Vec2(40.0, 0.0), Vec2(-8.0, 0.0));
   uv.msg_age_s = HUGE_VAL;  // UV-only: never sent an authenticated message
@@ -111,6 +114,7 @@ void test_random_scenes_against_oracle() {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> pos(-40.0, 40.0), vel(-10.0, 10.0);
   FlowParams p;
+  p.enabled = 1;
   p.cos_max = 1.0;  // every direction counts: the conflict test alone
   const double m_c = 1.0 + p.clearance_m, v_nom = 8.0;
   int conflicts = 0;
@@ -136,16 +140,20 @@ void test_random_scenes_against_oracle() {
 
 void test_validation() {
   FlowParams p;
+  p.enabled = 1;
   p.validate();
   p.lookahead_s = 0.0;
   EXPECT_THROWS(p.validate(), std::invalid_argument);
   p = FlowParams{};
+  p.enabled = 1;
   p.enabled = 2;
   EXPECT_THROWS(p.validate(), std::invalid_argument);
   p = FlowParams{};
+  p.enabled = 1;
   p.cos_max = 1.5;
   EXPECT_THROWS(p.validate(), std::invalid_argument);
   p = FlowParams{};
+  p.enabled = 1;
   p.max_rad = std::nan("");
   EXPECT_THROWS(p.validate(), std::invalid_argument);
 }

@@ -25,7 +25,8 @@
 namespace uvswarm {
 
 struct FlowParams {
-  int enabled = 1;              ///< flow_rule: 1 on, 0 off (the planner of §5.19), {0, 1}
+  int enabled = 0;              ///< flow_rule: 1 on, 0 off (the planner of §5.19; the
+                                ///< default: measured slower in random fields, §5.20), {0, 1}
   double lookahead_s = 8.0;     ///< flow_lookahead_s: conflicts up to this far ahead [s], (0, 60]
   double clearance_m = 3.0;     ///< flow_clearance_m: conflict when the straight-line miss is
                                 ///< below r_own + r_nb + this [m], [0, 100]
