@@ -22,7 +22,7 @@ from uvswarm.simulate import simulate
 CASES = ["scenario1", "scenario2", "head_on", "crossing_45", "crossing_90", "crossing_150",
          "four_way_4", "multi_lane_3x3", "random_field_16_s0", "random_field_32_s1",
          "random_field_13_s1_c3", "formation_obstacle_field", "circle_swap_8_intruder_v10"]
-VARIANTS = {"off": {"flow_rule": 0.0}, "on": {}}
+VARIANTS = {"off": {"flow_rule": 0.0}, "on": {"flow_rule": 1.0}}
 
 
 def main() -> None:

@@ -25,7 +25,7 @@ from uvswarm.generators import straight_line_time_s
 from uvswarm.metrics import compute_metrics
 from uvswarm.simulate import simulate
 
-VARIANTS = {"off": {"flow_rule": 0.0}, "on": {}}
+VARIANTS = {"off": {"flow_rule": 0.0}, "on": {"flow_rule": 1.0}}
 
 
 def run(sc, params, seed, faults):
