@@ -6,12 +6,73 @@
 
 #include "uvswarm/ca_linear.hpp"
 #include "uvswarm/check.hpp"
+#include "uvswarm/imm_reach.hpp"
+#include "uvswarm/imm_tracker.hpp"
 #include "uvswarm/reachability.hpp"
 
 namespace py = pybind11;
 using namespace uvswarm;
 
+namespace {
+/// An IMM / CT track state from per-mode means, covariances (symmetrised) and probabilities.
+ImmState imm_state_of(const std::vector<Vec7>& xs, const std::vector<Mat7>& Ps,
+                      const std::vector<double>& mu) {
+  UVSWARM_CHECK(xs.size() == Ps.size() && xs.size() == mu.size() && !xs.empty(),
+                "xs, Ps and mu must have the same length >= 1 (got " << xs.size() << ", "
+                                                                     << Ps.size() << ", "
+                                                                     << mu.size() << ")");
+  std::vector<SymMat7> packed;
+  for (const Mat7& P : Ps) packed.emplace_back(Mat7(0.5 * (P + P.transpose())));
+  ImmState s;
+  s.x = xs;
+  s.P = packed;
+  s.mu = mu;
+  return s;
+}
+}  // namespace
+
 void bind_scale(py::module_& m) {
+  m.def(
+      "turn_track_trajectory",
+      [](const std::vector<Vec7>& xs, const std::vector<Mat7>& Ps, const std::vector<double>& mu,
+         const TrackManagerParams& p, double t0_s, double horizon_s, double dt_s) {
+        return turn_track_trajectory(imm_state_of(xs, Ps, mu), p, t0_s, horizon_s, dt_s);
+      },
+      py::arg("xs"), py::arg("Ps"), py::arg("mu"), py::arg("params"), py::arg("t0_s"),
+      py::arg("horizon_s"), py::arg("dt_s"),
+      "Horizon prediction of a CT (one mode) / IMM (CA, CT) track state (imm_tracker.hpp).");
+  m.def(
+      "imm_prediction_envelope",
+      [](const std::vector<Vec7>& xs, const std::vector<Mat7>& Ps, const std::vector<double>& mu,
+         const TrackManagerParams& p, double t0_s, double dt_s, std::size_t n) -> py::object {
+        UVSWARM_CHECK(n >= 1 && n <= 100000, "n = " << n << " (allowed: [1, 100000])");
+        PredictionEnvelope env;
+        if (!imm_prediction_envelope(imm_state_of(xs, Ps, mu), p, t0_s, dt_s, n, env))
+          return py::none();
+        return py::make_tuple(env.ref_m, env.e_m, env.lambda_m2);
+      },
+      py::arg("xs"), py::arg("Ps"), py::arg("mu"), py::arg("params"), py::arg("t0_s"),
+      py::arg("dt_s"), py::arg("n"),
+      "Envelope (ref_m, e_m, lambda_m2) of turn_track_trajectory's first n samples, or None "
+      "(no claim); imm_reach.hpp.");
+  m.def(
+      "envelope_closest_approach_lower_bound",
+      [](const PredictedTrajectory& self, const std::vector<Vec2>& ref,
+         const std::vector<double>& e, const std::vector<double>& lam, double t0_s, double dt_s,
+         double sigma_scale) {
+        UVSWARM_CHECK(ref.size() == e.size() && ref.size() == lam.size(),
+                      "ref, e and lambda must have the same length");
+        PredictionEnvelope env;
+        env.t0_s = t0_s;
+        env.dt_s = dt_s;
+        env.ref_m = ref;
+        env.e_m = e;
+        env.lambda_m2 = lam;
+        return envelope_closest_approach_lower_bound(self, env, sigma_scale);
+      },
+      py::arg("self_traj"), py::arg("ref_m"), py::arg("e_m"), py::arg("lambda_m2"),
+      py::arg("t0_s"), py::arg("dt_s"), py::arg("sigma_scale") = 0.0,
+      "Lower bound on the closest approach of self_traj and any trajectory in the envelope.");
   m.def(
       "ca_linear_predict",
       [](CaVec6 x, CaMat6 P, double dt_s, double q_jerk) {

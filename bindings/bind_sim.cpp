@@ -153,6 +153,7 @@ SimConfig parse_config(const py::dict& d) {
   top.get("record_prediction_errors", c.record_prediction_errors);
   top.get("pred_err_horizons_s", c.pred_err_horizons_s);
   top.get("profile_phases", c.profile_phases);
+  top.get("thin_far_horizons", c.thin_far_horizons);
   top.get("record_predictions_every", c.record_predictions.every_steps);
   top.get("record_predictions_samples", c.record_predictions.samples);
   top.get("record_predictions_max_mb", c.record_predictions.max_mb);

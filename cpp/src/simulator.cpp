@@ -18,6 +18,7 @@
 #include "uvswarm/fence.hpp"
 #include "uvswarm/message_auth.hpp"
 #include "uvswarm/planner.hpp"
+#include "uvswarm/imm_reach.hpp"
 #include "uvswarm/intent.hpp"
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/prediction_log.hpp"
@@ -100,6 +101,8 @@ struct Agent {
   std::vector<NeighbourTrack> tracks_out;
   std::vector<PredictedTrajectory> spare_predictions;  ///< last step's buffers, reused
   std::vector<int> seen;
+  PredictionEnvelope envelope;          ///< scratch of skip_far_horizon
+  std::uint64_t horizons_skipped = 0;   ///< predictions left empty (skip_far_horizon)
   detail::PhaseTimes prof;  ///< per-phase time (SimConfig::profile_phases)
 };
 
@@ -152,6 +155,8 @@ struct Simulator::Impl {
   std::vector<std::size_t> by_id;                 ///< config indices sorted by drone id
   std::vector<int> horizon_steps;
   Predictor predictor = Predictor::CA;
+  /// cfg.thin_far_horizons where it can apply: CT / IMM tracks, no prediction-error records.
+  bool thin_horizons = false;
   /// Per drone: the primitive it flies since its last decision (written in phase 2, read by
   /// the next step's phase 1 when its state message is sent); has_intent false until then.
   std::vector<Intent> intent_now;
@@ -176,7 +181,10 @@ struct Simulator::Impl {
   void add_phase_times();
   void noncooperative_command(std::size_t i, Agent& a);
   void check_horizon_predictions(std::size_t i, Agent& a);
+  const AnnouncedIntent* fresh_intent(const Agent& a, int id, double t_s) const;
   void predict_neighbour(const Agent& a, int id, double t_s, PredictedTrajectory& out) const;
+  bool skip_far_horizon(Agent& a, const PlanInput& in, const TrackEstimate& est,
+                        const PredictedTrajectory& self_pred, NeighbourTrack& nt) const;
   void phase2(std::size_t i);
   void record_sample(bool with_decisions);
   void merge_events();
@@ -213,6 +221,8 @@ void Simulator::Impl::init() {
   const double age = cfg.comms.latency_s + 2.0 * cfg.dt_s;
   track_params.max_msg_age_s = std::min(60.0, std::max(track_params.max_msg_age_s, age));
   track_params.timeout_s = std::min(60.0, std::max(track_params.timeout_s, age));
+  thin_horizons = cfg.thin_far_horizons && track_params.model != TrackModel::CA &&
+                  !cfg.record_prediction_errors;
   intent_now.assign(n, Intent{});
   has_intent.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -352,19 +362,50 @@ void Simulator::Impl::check_horizon_predictions(std::size_t i, Agent& a) {
   }
 }
 
+/// Neighbour id's announced intent when the predictor flies it (predictor "intent", fresh).
+const AnnouncedIntent* Simulator::Impl::fresh_intent(const Agent& a, int id, double t_s) const {
+  if (predictor != Predictor::Intent) return nullptr;
+  const AnnouncedIntent* ai = a.tracks.intent(id);
+  if (ai && t_s - ai->t_msg_s <= cfg.intent.max_age_s + 1e-9 * cfg.dt_s && t_s >= ai->t_msg_s)
+    return ai;
+  return nullptr;
+}
+
 /// Neighbour id's trajectory over the horizon: along its announced primitive while the intent
 /// is fresh (predictor "intent"), else from its track's model.
 void Simulator::Impl::predict_neighbour(const Agent& a, int id, double t_s,
                                         PredictedTrajectory& out) const {
-  if (predictor == Predictor::Intent) {
-    const AnnouncedIntent* ai = a.tracks.intent(id);
-    if (ai && t_s - ai->t_msg_s <= cfg.intent.max_age_s + 1e-9 * cfg.dt_s && t_s >= ai->t_msg_s) {
-      out = predict_along_intent(ai->p_m, ai->heading_rad, ai->t_msg_s, ai->intent, cfg.intent,
-                                 t_s, cfg.horizon_s, cfg.dt_s);
-      return;
-    }
+  if (const AnnouncedIntent* ai = fresh_intent(a, id, t_s)) {
+    out = predict_along_intent(ai->p_m, ai->heading_rad, ai->t_msg_s, ai->intent, cfg.intent,
+                               t_s, cfg.horizon_s, cfg.dt_s);
+    return;
   }
   a.tracks.predict_trajectory_into(id, t_s, cfg.horizon_s, cfg.dt_s, out);  // reuses out's buffers
+}
+
+/// Issue 10 (docs/algorithm.md "Performance, fourth pass"): a CT / IMM track's horizon is not
+/// computed (nt.prediction left empty) when its envelope (imm_reach.hpp) proves that the
+/// closest approach stays beyond R2, so that assess_threat would return Safe for a neighbour
+/// that was Safe, and the planner says it reads nothing of it (Planner::needs_prediction).
+/// est is the track's estimate at in.t_s (the one predict_trajectory_into would compute).
+bool Simulator::Impl::skip_far_horizon(Agent& a, const PlanInput& in, const TrackEstimate& est,
+                                       const PredictedTrajectory& self_pred,
+                                       NeighbourTrack& nt) const {
+  if (est.turn.empty() || fresh_intent(a, nt.id, in.t_s)) return false;
+  if (!imm_prediction_envelope(est.turn, a.tracks.horizon_params(nt.id, in.t_s), in.t_s,
+                               cfg.dt_s, self_pred.size(), a.envelope))
+    return false;
+  if (!(envelope_closest_approach_lower_bound(self_pred, a.envelope, cfg.threat_sigma_scale) >
+        cfg.zones.R2_m))
+    return false;
+  nt.threat = ThreatState::Safe;
+  if (planner->needs_prediction(in, nt, a.envelope)) return false;
+  nt.prediction.t0_s = in.t_s;
+  nt.prediction.dt_s = cfg.dt_s;
+  nt.prediction.mean_m.clear();
+  nt.prediction.cov_m2.clear();
+  ++a.horizons_skipped;
+  return true;
 }
 
 /// Tracks -> NeighbourTrack list with predictions and threat states -> one planner decision.
@@ -380,6 +421,16 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
   a.tracks_out.clear();
   int max_threat = 0;
   bool slow = broadcast.fault(i) == TransceiverFault::NoRanging;
+  PlanInput in;  // all but the neighbours (Planner::needs_prediction reads it in the loop)
+  in.t_s = t_s;
+  in.dt_s = cfg.dt_s;
+  in.self = s;
+  in.radius_m = cfg.drones[i].radius_m;
+  in.goal_m = cfg.drones[i].goal_m;
+  in.obstacles = &cfg.obstacles;
+  in.limits = cfg.limits;
+  in.self_id = cfg.drones[i].id;
+  const bool thin = thin_horizons && !records_predictions();
   for (int id : a.tracks.ids()) {
     const std::size_t j = index_of.at(id);
     detail::PhaseTimer te(cfg.profile_phases, a.prof, detail::kTracking);
@@ -401,25 +452,29 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     const bool degraded = degraded_neighbour(i, a, id, j, dist_m);
     if (degraded) nt.radius_m += cfg.faults.uv_only_margin_m;  // one source only: wider margin
     if (degraded && dist_m <= cfg.zones.R2_m) slow = true;
-    {
-      detail::PhaseTimer tp(cfg.profile_phases, a.prof, detail::kPrediction);
-      predict_neighbour(a, id, t_s, nt.prediction);
-    }
+    const auto lm = a.last_msg_s.find(id);
+    if (lm != a.last_msg_s.end()) nt.msg_age_s = std::max(0.0, t_s - lm->second);
     auto prev = a.threats.find(id);
     const ThreatState before = prev == a.threats.end() ? ThreatState::Safe : prev->second;
+    bool skipped = false;
+    {
+      detail::PhaseTimer tp(cfg.profile_phases, a.prof, detail::kPrediction);
+      skipped = thin && before == ThreatState::Safe && skip_far_horizon(a, in, est, self_pred, nt);
+      if (!skipped) predict_neighbour(a, id, t_s, nt.prediction);
+    }
     // Safe and provably staying Safe (closest approach > R2, reachability.hpp): the sweep is
     // skipped, the state is what assess_threat would return.
-    if (before == ThreatState::Safe &&
-        closest_approach_lower_bound(self_pred, nt.prediction, cfg.threat_sigma_scale) >
-            cfg.zones.R2_m) {
+    if (skipped) {
+      nt.threat = ThreatState::Safe;
+    } else if (before == ThreatState::Safe &&
+               closest_approach_lower_bound(self_pred, nt.prediction, cfg.threat_sigma_scale) >
+                   cfg.zones.R2_m) {
       nt.threat = ThreatState::Safe;
     } else {
       const ClosestApproach ca =
           closest_approach(self_pred, nt.prediction, cfg.threat_sigma_scale);
       nt.threat = assess_threat(ca, cfg.zones, cfg.threat, before);
     }
-    const auto lm = a.last_msg_s.find(id);
-    if (lm != a.last_msg_s.end()) nt.msg_age_s = std::max(0.0, t_s - lm->second);
     if (nt.threat != before) {
       a.events.push_back(SimEvent{t_s, cfg.drones[i].id, id, EventKind::ThreatChange,
                                   static_cast<double>(nt.threat)});
@@ -453,16 +508,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
       a.pred_log.append(t_s, cfg.drones[i].id, nt.id, nt.prediction);
   }
 
-  PlanInput in;
-  in.t_s = t_s;
-  in.dt_s = cfg.dt_s;
-  in.self = s;
-  in.radius_m = cfg.drones[i].radius_m;
-  in.goal_m = cfg.drones[i].goal_m;
   in.neighbours = &a.tracks_out;
-  in.obstacles = &cfg.obstacles;
-  in.limits = cfg.limits;
-  in.self_id = cfg.drones[i].id;
   threat_timer.stop();  // minus the estimates and predictions timed inside the loop
   a.prof.ns[detail::kThreat] -=
       a.prof.ns[detail::kTracking] + a.prof.ns[detail::kPrediction] - nested0;
@@ -524,6 +570,7 @@ void Simulator::Impl::add_counters() {
     c["restart_numeric"] += e.restart_numeric;
     c["flags_raised"] += e.flags_raised;
     c["flags_cleared"] += e.flags_cleared;
+    c["horizons_skipped"] += a.horizons_skipped;
   }
 }
 

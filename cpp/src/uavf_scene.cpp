@@ -260,6 +260,50 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
   masked_histogram(sc.binary, sc.mask_discs, in.self.heading_rad, r_turn, r_turn, sc.masked);
 }
 
+}  // namespace uavf_detail
+
+/// Issue 10: a Safe neighbour's prediction enters build_scene only through the sweep-partner
+/// reach test (with sweep_all_neighbours; the histogram and the fence take threatening ones,
+/// the braking tubes, the profile and the commitment read p, v and the covariances). That test
+/// fails for every prediction in env when, at each roll-out sample k on the fast path of
+/// resample (roll-out times on the prediction's samples), the envelope's nearest point stays
+/// beyond v_hi k dt + ra + radius + extra_k, with v_hi <= v_max (every candidate's speed is in
+/// reachable_speeds' band, candidates.cpp) and extra_k exactly as build_scene builds it for a
+/// partner that is not a close UV-only track (those need the samples' sigmas: true).
+bool UavfPlanner::needs_prediction(const PlanInput& in, const NeighbourTrack& nb,
+                                   const PredictionEnvelope& env) const {
+  const UavfParams& P = p_;
+  if (nb.threat != ThreatState::Safe) return true;
+  if (!P.sweep_all_neighbours) return false;
+  const bool coop = P.brake.enabled && nb.msg_age_s <= P.brake.coop_msg_age_s;
+  const Vec2 rel_nc = nb.p_m - in.self.p_m;
+  if (!coop && rel_nc.norm() <= P.brake.noncoop_range_m &&
+      (rel_nc - (nb.v_mps - in.self.velocity()) * P.brake.noncoop_grace_s).norm() <=
+          P.brake.noncoop_range_m)
+    return true;  // hard_nc of build_scene
+  const int K = P.cand.n_steps();
+  const double dt = P.cand.rollout_dt_s;
+  if (!(std::abs(env.dt_s - dt) < 1e-12)) return true;
+  const double f = (in.t_s - env.t0_s) / dt;
+  const long off = std::lround(f);
+  if (off < 0 || !(std::abs(f - double(off)) < 1e-9) || std::size_t(off + K) >= env.size())
+    return true;
+  const double ra = in.radius_m + P.hist.safety_margin_m;
+  const double sp = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);
+  const double sv = coop ? P.sigma_scale * max_sigma_radius(nb.vel_cov_m2ps2) : 0.0;
+  const double v_hi = in.limits.v_max_mps * (1.0 + 1e-9);
+  for (int k = 0; k <= K; ++k) {
+    const std::size_t j = std::size_t(off + k);
+    const double extra = sp + sv * dt * double(k) + P.deviation_growth_mps * dt * double(k);
+    const double d = (env.ref_m[j] - in.self.p_m).norm() - env.e_m[j] - v_hi * dt * double(k);
+    const double margin = 1e-9 * (1.0 + env.ref_m[j].norm() + in.self.p_m.norm() + extra);
+    if (!(d - margin > ra + nb.radius_m + extra)) return true;
+  }
+  return false;
+}
+
+namespace uavf_detail {
+
 /// Earliest contact times [s from now] of a horizon roll-out (+inf when free), partners whose
 /// bounding circle cannot overlap the roll-out's skipped: `t_all` over every partner and the
 /// obstacles (safety margin included: the time-to-contact of the soft cost); `t_nc` over the

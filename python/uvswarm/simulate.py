@@ -39,6 +39,7 @@ _TOP_LEVEL = (
     "record_prediction_errors",
     "pred_err_horizons_s",
     "profile_phases",
+    "thin_far_horizons",
     *PREDICTION_KEYS,
 )
 

@@ -45,6 +45,11 @@ class OrcaPlanner final : public Planner {
   /// segment without obstacles. Throws std::domain_error when no path exists.
   void setup(const SetupInput& in, PlannerMemory& mem) const override;
   PlanOutput plan(const PlanInput& in, PlannerMemory& mem) const override;
+  /// It reads no neighbour prediction at all (positions, velocities and radii only).
+  bool needs_prediction(const PlanInput&, const NeighbourTrack&,
+                        const PredictionEnvelope&) const override {
+    return false;
+  }
   const OrcaParams& parameters() const { return p_; }
 
  private:

@@ -24,6 +24,7 @@
 #include "uvswarm/liveness.hpp"
 #include "uvswarm/obstacles.hpp"
 #include "uvswarm/prediction.hpp"
+#include "uvswarm/prediction_envelope.hpp"
 #include "uvswarm/types.hpp"
 
 namespace uvswarm {
@@ -139,6 +140,16 @@ class Planner {
   /// One decision. Const and thread-safe; all state in `mem`. Throws std::invalid_argument on
   /// NaN states or invalid limits.
   virtual PlanOutput plan(const PlanInput& in, PlannerMemory& mem) const = 0;
+  /// Whether plan(in) could read the prediction of neighbour nb (complete but for its
+  /// prediction, threat state Safe) in a way that matters, knowing only that the prediction
+  /// lies in env (prediction_envelope.hpp); `in` is complete but for in.neighbours (not read).
+  /// The simulator leaves the prediction of a neighbour that provably stays Safe empty when
+  /// this is false (issue 10). Default true; a planner that reads more must say so here.
+  virtual bool needs_prediction(const PlanInput& in, const NeighbourTrack& nb,
+                                const PredictionEnvelope& env) const {
+    (void)in, (void)nb, (void)env;
+    return true;
+  }
 };
 
 // ---- Shared pieces of the three planners (planner.cpp) ------------------------------------

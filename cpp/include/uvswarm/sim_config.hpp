@@ -106,6 +106,12 @@ struct SimConfig {
   /// Time the phases of every step into SimResult::counters "prof_ns_<phase>" (issue 10,
   /// cpp/src/phase_profile.hpp); off: no clock is read.
   bool profile_phases = false;
+  /// Leave the horizon prediction of a CT / IMM track empty when it provably changes nothing:
+  /// the neighbour stays Safe and the planner reads none of it (issue 10, docs/algorithm.md
+  /// "Performance, fourth pass"; counted in SimResult::counters "horizons_skipped"). Only with
+  /// record_prediction_errors off and on steps whose predictions are not recorded. Results are
+  /// identical either way (the switch exists for that test).
+  bool thin_far_horizons = true;
   /// Record the neighbour predictions every planner used (prediction_log.hpp; off by default:
   /// every_steps = 0). Memory: 16 + 48 samples bytes per (step, observer, neighbour).
   PredictionLogParams record_predictions;

@@ -155,12 +155,13 @@ class TrackManager {
   const AnnouncedIntent* intent(int id) const;
   /// Mode probabilities of an IMM track (one entry for CT, empty for CA).
   std::vector<double> mode_probabilities(int id) const;
+  /// params_ with the horizon decay of a UV-only track when id has no accepted state message
+  /// within max_msg_age_s of t_s (horizon_tau_uv_s >= 0), else params_: the parameters of
+  /// predict_trajectory(id, t_s, ...) (public for its envelope, imm_reach.hpp; issue 10).
+  TrackManagerParams horizon_params(int id, double t_s) const;
 
  private:
   struct Impl;
-  /// params_ with the horizon decay of a UV-only track when id has no accepted state message
-  /// within max_msg_age_s of t_s (horizon_tau_uv_s >= 0), else params_.
-  TrackManagerParams horizon_params(int id, double t_s) const;
   /// A buffered measurement: kind, time, value, noise, observer, and the estimate after it.
   struct Buffered {
     int kind = 0;  ///< 0 range+bearing, 1 range only, 2 state message

@@ -63,6 +63,10 @@ class UavfPlanner final : public Planner {
   std::vector<ParamInfo> params() const override;
   void set_param(const std::string& name, double value) override;
   PlanOutput plan(const PlanInput& in, PlannerMemory& mem) const override;
+  /// A Safe neighbour's prediction enters only build_scene's sweep-partner reach test
+  /// (sweep_all_neighbours); false when the envelope cannot pass it (uavf_scene.cpp).
+  bool needs_prediction(const PlanInput& in, const NeighbourTrack& nb,
+                        const PredictionEnvelope& env) const override;
   const UavfParams& parameters() const { return p_; }
 
  private:

@@ -76,6 +76,11 @@ class VfhPlusPlanner final : public Planner {
   std::vector<ParamInfo> params() const override;
   void set_param(const std::string& name, double value) override;
   PlanOutput plan(const PlanInput& in, PlannerMemory& mem) const override;
+  /// It reads no neighbour prediction at all (positions, velocities and radii only).
+  bool needs_prediction(const PlanInput&, const NeighbourTrack&,
+                        const PredictionEnvelope&) const override {
+    return false;
+  }
   const VfhPlusParams& parameters() const { return p_; }
 
  private:

@@ -39,6 +39,11 @@ class VfhStarPlanner final : public Planner {
   /// mem.global_path_m. Throws std::domain_error if start/goal are blocked or no path exists.
   void setup(const SetupInput& in, PlannerMemory& mem) const override;
   PlanOutput plan(const PlanInput& in, PlannerMemory& mem) const override;
+  /// It reads no neighbour prediction at all (positions, velocities and radii only).
+  bool needs_prediction(const PlanInput&, const NeighbourTrack&,
+                        const PredictionEnvelope&) const override {
+    return false;
+  }
   const VfhStarParams& parameters() const { return p_; }
 
  private:
