@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
   const double ds = double(n) * double(steps);
   std::printf("N=%d steps=%d area=%.0f threads=%d predictor=%s: %.1f us/drone-step wall\n", n,
               steps, area, threads, predictor, 1e6 * r.wall_time_s / ds);
+  const auto skipped = r.counters.find("horizons_skipped");  // thin_far_horizons (issue 10)
+  if (skipped != r.counters.end())
+    std::printf("  horizons skipped per drone-step: %.2f\n", double(skipped->second) / ds);
   for (const auto& kv : r.counters)
     if (kv.first.rfind("prof_ns_", 0) == 0)
       std::printf("  %-12s %8.1f us\n", kv.first.c_str() + 8, 1e-3 * double(kv.second) / ds);

@@ -39,6 +39,8 @@ PHASE_KEYS = (
     ("predict_trajectory_into", "prediction"),
     ("predict_along_intent", "prediction"),
     ("turn_track_trajectory", "prediction"),
+    ("imm_prediction_envelope", "prediction"),
+    ("envelope_impl", "prediction"),
     ("Planner::plan", "planning"),
 )
 STICKY = ("prediction", "planning")

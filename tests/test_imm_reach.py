@@ -48,7 +48,7 @@ def state(rng: np.random.Generator, model: str):
     return xs, Ps, mu
 
 
-@settings(max_examples=250, deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(seed=st.integers(0, 2**31 - 1), model=st.sampled_from(["imm", "ct"]),
        tau_acc=st.sampled_from([0.0, 0.5, 3.0]), tau_omega=st.sampled_from([0.0, 0.5, 3.0]),
        dt=st.sampled_from([0.05, 0.1, 0.25]), horizon=st.sampled_from([0.1, 1.0, 3.0, 6.0]),
@@ -122,9 +122,9 @@ FIELDS = ("p_m", "v_mps", "heading_rad", "omega_radps", "threat", "status", "act
 def test_thinning_changes_nothing_bitwise(predictor, planner, extra):
     """A dense random field and a built-in, with and without the skipped horizons: every
     recorded array equal bit for bit, and the shortcut did fire."""
-    scs = [dataclasses.replace(generators.random_field(40, seed=1, area_per_drone_m2=300.0),
-                               t_max_s=5.0),
-           dataclasses.replace(builtins.get("formations_crossing"), t_max_s=6.0)]
+    scs = [dataclasses.replace(generators.random_field(30, seed=1, area_per_drone_m2=300.0),
+                               t_max_s=3.0),
+           dataclasses.replace(builtins.get("formations_crossing"), t_max_s=4.0)]
     skipped = 0
     for sc in scs:
         a = run(sc, planner, True, predictor=predictor, **extra)

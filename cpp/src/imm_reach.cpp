@@ -172,7 +172,12 @@ ModeSample ct_sample(const CtTerms& c, const TimeFns& tf, double tau, std::size_
   s.lam = r * r + c.w0 * d0 * d0;
   if (k > 0) {  // white jerk + turn-rate noise: q_jerk t5 + q_omega t5 |mean v|^2
     const double B = tf.B[k], A = tf.A[k];
-    const double vmax = (c.V_bar + B * c.A_bar).norm() + A * (c.g_v + B * c.g_a);
+    // |sum Wm R(Phi_i) u_i|, u_i = v_i + B a_i: at most |u_bar| + sum Wm |Phi_i| |u_i|, and at
+    // most sum Wm |u_i| <= sqrt(|u_bar|^2 + trace(cov u)) (Cauchy-Schwarz, sum Wm = 1)
+    const Vec2 u_bar = c.V_bar + B * c.A_bar;
+    const double tr_u = std::max(0.0, c.Mvv.trace() + B * c.Mva.trace() + B * B * c.Maa.trace());
+    const double vmax = std::min(u_bar.norm() + A * (c.g_v + B * c.g_a),
+                                 std::sqrt(u_bar.squaredNorm() + tr_u));
     s.lam += c.q_jerk * tf.t5[k] + c.q_omega * tf.t5[k] * vmax * vmax;
   }
   return s;
@@ -188,8 +193,19 @@ double segment_min(const Vec2& d0, const Vec2& d1) {
 
 double decay(double dt_s, double tau_s) { return tau_s > 0.0 ? std::exp(-dt_s / tau_s) : 1.0; }
 
+/// closest_approach's segment k-1..k against env (k >= 1), minus this bound's round-off.
+double segment_bound(const PredictedTrajectory& self, const PredictionEnvelope& env,
+                     std::size_t k, double sigma_scale) {
+  const Vec2 r0 = env.ref_m[k - 1] - self.mean_m[k - 1], r1 = env.ref_m[k] - self.mean_m[k];
+  const double d = segment_min(r0, r1) - std::max(env.e_m[k], env.e_m[k - 1]) -
+                   sigma_scale * std::sqrt(std::max(env.lambda_m2[k], env.lambda_m2[k - 1]));
+  const double scale = 1.0 + env.ref_m[k].norm() + self.mean_m[k].norm() +
+                       env.ref_m[k - 1].norm() + self.mean_m[k - 1].norm();
+  return d - kRelMargin * scale;
+}
+
 bool envelope_impl(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
-                   std::size_t n, PredictionEnvelope& env) {
+                   std::size_t n, PredictionEnvelope& env, const EnvelopeProbe* probe) {
   if (n == 0 || p.model == TrackModel::CA || !(dt > 0.0) || !std::isfinite(dt) ||
       !std::isfinite(t0_s))
     return false;
@@ -219,28 +235,36 @@ bool envelope_impl(const ImmState& st, const TrackManagerParams& p, double t0_s,
   env.ref_m.resize(n);
   env.e_m.resize(n);
   env.lambda_m2.resize(n);
+  thread_local std::vector<double> mu0, mu1;  // mu_k = mu_k-1 Pi, as turn_track_trajectory_into
+  mu0.resize(n);
+  mu1.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const double tau = dt * double(k);
-    if (k > 0 && M == 2) {  // mu_k = mu_k-1 Pi, as turn_track_trajectory_into
+    if (k > 0 && M == 2) {
       const double m0 = mu[0] * Pi[0][0] + mu[1] * Pi[1][0];
       const double m1 = mu[0] * Pi[0][1] + mu[1] * Pi[1][1];
       mu[0] = m0, mu[1] = m1;
     }
+    mu0[k] = mu[0];
+    mu1[k] = mu[1];
+  }
+  auto sample = [&](std::size_t k) {
+    const double tau = dt * double(k);
+    const double w[2] = {mu0[k], mu1[k]};
     ModeSample ms[2];
     if (M == 2) ms[0] = ca_sample(ca, tf, tau, k);
     ms[M - 1] = ct_sample(ct, tf, tau, k);
     Vec2 ref = Vec2::Zero();
     double e = 0.0, G = 0.0;
     for (std::size_t j = 0; j < M; ++j) {
-      ref += mu[j] * ms[j].ref;
-      e += mu[j] * ms[j].e;
+      ref += w[j] * ms[j].ref;
+      e += w[j] * ms[j].e;
     }
     if (M == 1) {
-      G = mu[0] * ms[0].lam;  // one mode: the mixture's spread term is exactly 0
+      G = w[0] * ms[0].lam;  // one mode: the mixture's spread term is exactly 0
     } else {
       for (std::size_t j = 0; j < M; ++j) {
         const double d = (ms[j].ref - ref).norm() + ms[j].e + e;
-        G += mu[j] * (ms[j].lam + d * d);
+        G += w[j] * (ms[j].lam + d * d);
       }
     }
     // round-off of the horizon's and these sums: a relative margin on every term
@@ -249,16 +273,25 @@ bool envelope_impl(const ImmState& st, const TrackManagerParams& p, double t0_s,
     env.ref_m[k] = ref;
     env.e_m[k] = e + kRelMargin * scale;
     env.lambda_m2[k] = G * (1.0 + kRelMargin) + kRelMargin;
+    return true;
+  };
+  if (probe && n >= 2 && probe->self && probe->self->size() >= n) {  // the last segment first
+    if (!sample(n - 2) || !sample(n - 1)) return false;
+    if (!(segment_bound(*probe->self, env, n - 1, probe->sigma_scale) > probe->beyond_m))
+      return false;
   }
+  for (std::size_t k = 0; k < n; ++k)
+    if (!sample(k)) return false;
   return true;
 }
 
 }  // namespace
 
 bool imm_prediction_envelope(const ImmState& s, const TrackManagerParams& p, double t0_s,
-                             double dt_s, std::size_t n, PredictionEnvelope& env) {
+                             double dt_s, std::size_t n, PredictionEnvelope& env,
+                             const EnvelopeProbe* probe) {
   try {
-    return envelope_impl(s, p, t0_s, dt_s, n, env);
+    return envelope_impl(s, p, t0_s, dt_s, n, env, probe);
   } catch (const std::exception&) {
     return false;  // e.g. P not positive definite: the prediction itself throws, no claim here
   }

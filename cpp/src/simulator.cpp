@@ -392,8 +392,9 @@ bool Simulator::Impl::skip_far_horizon(Agent& a, const PlanInput& in, const Trac
                                        const PredictedTrajectory& self_pred,
                                        NeighbourTrack& nt) const {
   if (est.turn.empty() || fresh_intent(a, nt.id, in.t_s)) return false;
+  const EnvelopeProbe probe{&self_pred, cfg.threat_sigma_scale, cfg.zones.R2_m};
   if (!imm_prediction_envelope(est.turn, a.tracks.horizon_params(nt.id, in.t_s), in.t_s,
-                               cfg.dt_s, self_pred.size(), a.envelope))
+                               cfg.dt_s, self_pred.size(), a.envelope, &probe))
     return false;
   if (!(envelope_closest_approach_lower_bound(self_pred, a.envelope, cfg.threat_sigma_scale) >
         cfg.zones.R2_m))

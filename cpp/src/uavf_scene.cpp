@@ -267,8 +267,8 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
 /// the braking tubes, the profile and the commitment read p, v and the covariances). That test
 /// fails for every prediction in env when, at each roll-out sample k on the fast path of
 /// resample (roll-out times on the prediction's samples), the envelope's nearest point stays
-/// beyond v_hi k dt + ra + radius + extra_k, with v_hi <= v_max (every candidate's speed is in
-/// reachable_speeds' band, candidates.cpp) and extra_k exactly as build_scene builds it for a
+/// beyond v_hi k dt + ra + radius + extra_k, with v_hi the top of reachable_speeds' band (every
+/// candidate's speed before build_scene is in it, candidates.cpp) and extra_k exactly as build_scene builds it for a
 /// partner that is not a close UV-only track (those need the samples' sigmas: true).
 bool UavfPlanner::needs_prediction(const PlanInput& in, const NeighbourTrack& nb,
                                    const PredictionEnvelope& env) const {
@@ -291,7 +291,12 @@ bool UavfPlanner::needs_prediction(const PlanInput& in, const NeighbourTrack& nb
   const double ra = in.radius_m + P.hist.safety_margin_m;
   const double sp = P.sigma_scale * max_sigma_radius(nb.pos_cov_m2);
   const double sv = coop ? P.sigma_scale * max_sigma_radius(nb.vel_cov_m2ps2) : 0.0;
-  const double v_hi = in.limits.v_max_mps * (1.0 + 1e-9);
+  // build_scene's v_hi is the last candidate's speed, drawn (UavfPlanner::plan) from
+  // generate_candidates' band [v_lo, v_hi] of reachable_speeds (hold and heading-law
+  // candidates copy those speeds): at most that v_hi, up to the band's interpolation round-off
+  double v_lo = 0.0, v_top = 0.0;
+  reachable_speeds(in.limits, in.self.v_mps, in.dt_s, v_lo, v_top);
+  const double v_hi = std::max(v_lo, v_top) * (1.0 + 1e-9) + 1e-12;
   for (int k = 0; k <= K; ++k) {
     const std::size_t j = std::size_t(off + k);
     const double extra = sp + sv * dt * double(k) + P.deviation_growth_mps * dt * double(k);

@@ -41,8 +41,18 @@ namespace uvswarm {
 /// horizon decays. Returns false (env unspecified: no claim) for an empty or mismatched state,
 /// negative weights or probabilities, non-finite numbers, values beyond 1e12, or anything that
 /// throws (the prediction itself then throws or must be computed).
+/// With a probe, it also returns false early when the closest-approach bound of the last
+/// segment against probe->self (envelope_closest_approach_lower_bound's term) is not above
+/// probe->beyond_m: a caller that only needs "the bound exceeds beyond_m" then saves the rest
+/// (the last samples carry the largest uncertainty, so they fail first).
+struct EnvelopeProbe {
+  const PredictedTrajectory* self = nullptr;
+  double sigma_scale = 0.0;
+  double beyond_m = 0.0;
+};
 bool imm_prediction_envelope(const ImmState& s, const TrackManagerParams& p, double t0_s,
-                             double dt_s, std::size_t n, PredictionEnvelope& env);
+                             double dt_s, std::size_t n, PredictionEnvelope& env,
+                             const EnvelopeProbe* probe = nullptr);
 
 /// Lower bound on closest_approach(self, other, sigma_scale).d_min_m for every trajectory
 /// `other` inside env (same t0_s and dt_s; 0 = no claim), over min(self.size(), env.size())
