@@ -11,22 +11,23 @@
 /// and an upper bound lam_jk on the largest eigenvalue of the mode's 2x2 covariance:
 ///   - CA (linear): ref = p + tau v + g(tau) a exactly (e = 0); lam = Gershgorin of the closed
 ///     form H P H^T + q_jerk tau^5/20 I.
-///   - CT: every sigma point i moves as p_i(tau) = p_i + tau v_i + eps_i(tau) with
-///     |eps_i(tau)| <= |a_i| I_B(tau) + |omega_i| |v_i| I_A(tau): in the co-rotating frame its
-///     velocity changes by at most the integral of |a| (|a| decays by f_a per sample), and the
-///     rotation R(Phi) moves v_i by at most |Phi| |v_i|, |Phi(t)| <= |omega_i| A(t) (omega decays
-///     by f_w); B, A are the integrals of f_a^floor(t/dt), f_w^floor(t/dt) and I_B, I_A theirs.
-///     With non-negative weights Wm, the mean lies within e = sum Wm_i eps_i of
-///     ref = sum Wm_i (p_i + tau v_i); its covariance sum Wc_i d_i d_i^T (Wc >= 0) has
-///     lambda_max <= trace <= (sqrt(sum Wc |dl_i|^2) + sqrt(sum Wc (eps_i + e)^2))^2 (Minkowski),
-///     dl_i = l_i - ref, plus the closed-form noise q_jerk t5 + q_omega t5 |mean v|^2.
+///   - CT: in the co-rotating frame a sigma point's velocity is exactly v_i + B(t) a_i (its
+///     acceleration turns with it and decays by f_a per sample), so p_i(tau) = p_i + tau v_i +
+///     I_B a_i + eps_i with |eps_i| <= |omega_i| (|v_i| I_A + |a_i| I_AB) (|R(Phi) - I| <= |Phi|,
+///     |Phi(t)| <= |omega_i| A(t), omega decaying by f_w; B, A the integrals of f_a^floor(t/dt),
+///     f_w^floor(t/dt), and I_B, I_A, I_AB those of B, A, A B). The mean lies within
+///     e = sum Wm_i |omega_i| (...) of ref = sum Wm_i (p_i + tau v_i + I_B a_i); with the
+///     standard weights (Wm >= 0, Wc_i = Wm_i for i > 0, Wc_0 >= Wm_0) the covariance along any
+///     unit vector is at most (sqrt(lambda_max(L)) + sqrt(sum Wm eps_i^2))^2 + w0 (|eps_0| + e)^2
+///     (Minkowski; L the 2x2 of the linear parts about ref, w0 = Wc_0 - Wm_0), plus the
+///     closed-form noise q_jerk t5 + q_omega t5 |mean v|^2 with |mean v| bounded.
 /// The mixture mean (weights mu_k = mu Pi^k, the horizon's own recursion) lies within
 /// e_k = sum mu_j e_jk of ref_k = sum mu_j ref_jk, and its covariance has
 /// lambda_max <= G_k = sum mu_j (lam_jk + (|ref_jk - ref_k| + e_jk + e_k)^2). Each interpolated
 /// relative position of closest_approach's segment k is then within max(e_k, e_k+1) of the
 /// segment between ref_k - self_k and ref_k+1 - self_k+1, and its shrink is at most
-/// sigma_scale sqrt(max(G_k, G_k+1)); the bound is the minimum over the segments, minus a
-/// relative round-off margin of 1e-8.
+/// sigma_scale sqrt(max(G_k, G_k+1)); the bound is the minimum over the segments. Every e_k and
+/// lambda_k carries a relative round-off margin of 1e-8.
 #include <cmath>
 
 #include "uvswarm/imm_state.hpp"
