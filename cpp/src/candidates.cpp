@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "uvswarm/check.hpp"
+#include "uvswarm/speed_plan.hpp"
 
 namespace uvswarm {
 
@@ -142,6 +143,13 @@ void rollout_candidate(const DroneState& s, const Candidate& c, const CandidateP
                        Vec2* p_out) {
   thread_local std::vector<double> w;  // scratch: no allocation per roll-out (issue 10)
   candidate_profile(c, p, w);
+  if (!std::isnan(c.v_plan_mps)) {  // a speed plan (speed_plan.hpp, §5.20)
+    thread_local std::vector<double> v;
+    v.resize(w.size());
+    speed_plan_profile(c, 0.0, HUGE_VAL, p.rollout_dt_s, p.n_steps(), v.data());
+    rollout_speeds(s, v.data(), w.data(), p.rollout_dt_s, p.n_steps(), p_out);
+    return;
+  }
   rollout_profile(s, c.v_mps, w.data(), p.rollout_dt_s, p.n_steps(), p_out, nullptr);
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "uavf_commit.hpp"
@@ -24,6 +25,7 @@ struct Scored {
   CostTerms terms;
   double cost = 0.0;
   bool pruned = false;
+  bool prune_waivable = false;  ///< §5.20: a speed plan pays w_prune only when it conflicts
 };
 
 /// Goal bearing (rotated by goal_rot_rad: the liveness detour) and preferred speed of a decision.
@@ -65,9 +67,12 @@ void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double
   s.terms.sigma_t = sigma_goal_profile(in.self.heading_rad, w.data(), P.cand.rollout_dt_s, K, g.beta_t);
   // §5.13: a smooth candidate's speed is measured from v_pref via its tracking level v_r,
   // |v - v_r| + |v_r - v_pref| (the seed's |v - v_pref| unless it overshoots the approach)
-  const double v_eval = std::isnan(c.v_ref_mps) ? c.v_mps
-                        : g.v_pref - std::abs(c.v_mps - c.v_ref_mps) -
-                              std::abs(c.v_ref_mps - g.v_pref);
+  double v_eval = std::isnan(c.v_ref_mps) ? c.v_mps
+                  : g.v_pref - std::abs(c.v_mps - c.v_ref_mps) -
+                        std::abs(c.v_ref_mps - g.v_pref);
+  if (!std::isnan(c.v_plan_mps))  // §5.20: a speed plan's speed term over the horizon
+    v_eval = g.v_pref - speed_plan_mean_deviation(c, in.limits.v_min_mps, in.limits.v_max_mps,
+                                                  g.v_pref, P.cand.rollout_dt_s, K);
   s.terms.sigma_v = sigma_speed_profile(v_eval, w.data(), K, c.omega0_radps,
                                         P.cand.d_omega_step(), g.v_pref, in.limits);
   s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);
@@ -77,6 +82,7 @@ void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double
   if (!std::isnan(c.v_ref_mps))  // §5.16: a smooth candidate's squared turn rate
     s.cost += turn2_cost(P.profile, w.data(), K, in.limits.omega_max_radps);
   s.pruned = sc.masked[std::size_t(sector_of(c.direction_rad, P.hist.n_sectors))] != 0;
+  s.prune_waivable = s.pruned && speed_plan_prune_waivable(P.speed_plan, P.profile, in, c);
 }
 
 /// B(c) of every candidate (analytic: no roll-out needed), pruned by the masked histogram.
@@ -115,6 +121,7 @@ double obstacle_contact_ahead(const UavfParams& P, const PlanInput& in, const Ca
   SampledPath ghost{0.0, dtr, std::vector<Vec2>(std::size_t(K_obs + 1))};
   Candidate cg = c;
   cg.v_mps = std::max(c.v_mps, v_pref);
+  cg.v_plan_mps = std::numeric_limits<double>::quiet_NaN();  // the ghost holds its speed
   rollout_candidate(in.self, cg, P.cand, ghost.p_m.data());
   const Vec2 step = ghost.p_m[std::size_t(K)] - ghost.p_m[std::size_t(K - 1)];
   for (int k = K + 1; k <= K_obs; ++k) ghost.p_m[std::size_t(k)] = ghost.p_m[std::size_t(k - 1)] + step;
@@ -139,6 +146,8 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   e.t_hard = P.brake.enabled ? e.t_nc : e.t_all;
   if (!std::isinf(e.t_hard)) return e;
   e.t_all = std::min(e.t_all, obstacle_contact_ahead(P, in, c));
+  if (!std::isnan(c.v_plan_mps)) e.t_all = speed_plan_contact(P, in, sc, path, e.t_all);  // §5.20
+  if (s.prune_waivable && !std::isinf(e.t_all)) lb += P.live.w_prune;  // not free: it pays
   // goal-aware look-ahead (liveness.hpp rule 4): nothing after the arrival counts as soft
   const int K = P.cand.n_steps();
   const int k_arr = arrival_sample(path.p_m.data(), K + 1, in.goal_m, P.goal_tolerance_m);
@@ -172,6 +181,7 @@ void best_continuation(const UavfParams& P, const PlanInput& in, const Scene& sc
     Candidate c = continuation_candidate(cm, in, P.cand);
     c.v_mps = cands[i].v_mps;
     c.v_ref_mps = cands[i].v_ref_mps;  // a smooth-set speed level stays one (§5.13)
+    copy_speed_plan(cands[i], c);      // and a speed plan keeps its profile (§5.20)
     // the seed's set pays w_rough; a smooth level's continuation pays no w_sharp (§5.16)
     c.penalty = std::isnan(cands[i].v_ref_mps) ? cands[i].penalty : 0.0;
     score_one(P, in, sc, prev_dir, g, c, w, s);
@@ -192,7 +202,7 @@ std::vector<std::size_t> evaluation_order(const UavfParams& P, const std::vector
                                           std::vector<double>& lb) {
   lb.resize(sc_c.size());
   for (std::size_t i = 0; i < sc_c.size(); ++i)
-    lb[i] = sc_c[i].cost + (sc_c[i].pruned ? P.live.w_prune : 0.0);
+    lb[i] = sc_c[i].cost + (sc_c[i].pruned && !sc_c[i].prune_waivable ? P.live.w_prune : 0.0);
   std::vector<std::size_t> order(sc_c.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(),
@@ -300,6 +310,12 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
                  : add_smooth_set(decision_profile(P.profile, in), in.self, in.limits, in.dt_s, P.cand,
                                   smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
                                   decision_speed(P, in), cands);
+  if (!recovering && P.profile.enabled() && speed_plan_wanted(P.speed_plan, in))  // §5.20
+    add_speed_plans(P.speed_plan, in.self, in.limits, in.dt_s, P.cand,
+                    smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s).a_prev_mps2,
+                    P.profile.jerk_max_mps3, P.profile.turn_accel_max_radps2,
+                    P.profile.lateral_jerk_max_mps3, decision_speed(P, in),
+                    speed_plan_may_slow(in), cands);
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
   GoalRef g = goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : 0.0);
@@ -377,6 +393,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   out.omega_cmd_radps = w;
   update_smooth_memory(mem.smooth, in.t_s, in.self.v_mps, v, in.dt_s);
   announce_speed_plan(in.limits, g.v_pref, v, braking, out.diag);
+  if (!braking) announce_plan_profile(c.c, out.diag);  // §5.20: a speed plan's own target
   out.diag.chosen_direction_rad = c.c.direction_rad;
   out.diag.cost = c.cost;
   out.diag.cost_terms = {c.terms.sigma_t, c.terms.sigma_v, c.terms.sigma_h, c.terms.sigma_d};

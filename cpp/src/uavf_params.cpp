@@ -127,6 +127,16 @@ const std::vector<Spec>& uavf_specs() {
                  "in calm the cap is at least the heading error over this time (docs 5.15)"),
       UAVF_PARAM("w_turn2", profile.w_turn2, 0, 1e3, false,
                  "weight of the mean squared turn rate over the horizon (docs 5.15)"),
+      UAVF_PARAM("speed_plan", speed_plan.enabled, 0, 1, true,
+                 "1: speed-plan candidates (keep heading, jerk-limited speed change; docs 5.20)"),
+      UAVF_PARAM("speed_plan_accel_mps2", speed_plan.accel_mps2, 0.1, 100, false,
+                 "largest deceleration of a speed plan [m/s²] (docs 5.20)"),
+      UAVF_PARAM("speed_plan_levels", speed_plan.n_levels, 2, 51, true,
+                 "target speeds of the speed plans over [v_min, v_max] (docs 5.20)"),
+      UAVF_PARAM("speed_plan_lookahead_s", speed_plan.lookahead_s, 0, 60, false,
+                 "conflict look-ahead of a speed plan [s] (docs 5.20)"),
+      UAVF_PARAM("speed_plan_waive_prune", speed_plan.waive_prune, 0, 1, true,
+                 "1: a conflict-free speed plan pays no w_prune (docs 5.20)"),
   };
   return s;
 }
@@ -160,6 +170,7 @@ void UavfParams::validate() const {
   commit.validate();
   smooth.validate();
   profile.validate();
+  speed_plan.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

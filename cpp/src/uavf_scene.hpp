@@ -57,6 +57,13 @@ void horizon_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
 double braking_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
                        const std::vector<Vec2>& own);
 
+/// §5.20: the contact time of a speed plan's roll-out `path` on the look-ahead L =
+/// speed_plan.lookahead_s: t_all_s (the horizon check) when finite, else the first contact of
+/// the roll-out and every soft cooperative partner continued straight from the horizon's end
+/// (radius grown by deviation_growth_mps) up to L; scaled by T/L into the horizon (+inf: free).
+double speed_plan_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
+                          const SampledPath& path, double t_all_s);
+
 /// Passing-side rule (liveness.hpp): 1 when the roll-out passes a conflicting partner with
 /// that partner on its right, else 0; only the first n_samples samples count (-1: all).
 int wrong_side(const UavfParams& P, const PlanInput& in, const Scene& sc, const SampledPath& path,

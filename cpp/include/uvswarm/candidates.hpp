@@ -57,6 +57,13 @@ struct Candidate {
   /// jerk-limited tracking level, §5.13).
   double v_ref_mps = std::numeric_limits<double>::quiet_NaN();
   double penalty = 0.0;  ///< selection penalty added to B(c) (§5.13: the non-smooth set)
+  // --- speed plan (speed_plan.hpp, §5.20): the speed changes over the horizon ---
+  /// Target speed of the candidate's jerk-limited speed profile [m/s]; NaN = v_mps held.
+  double v_plan_mps = std::numeric_limits<double>::quiet_NaN();
+  double plan_a0_mps2 = 0.0;     ///< acceleration of the first step (v_mps = v + a0·dt) [m/s²]
+  double plan_jerk_mps3 = 0.0;   ///< jerk limit of the profile [m/s³]
+  double plan_a_lo_mps2 = 0.0;   ///< acceleration bounds of the profile [m/s²]
+  double plan_a_hi_mps2 = 0.0;
 };
 
 /// Turn-rate profile of the proportional heading law towards a direction e_0 = offset away:

@@ -15,6 +15,7 @@
 #include "uvswarm/liveness.hpp"
 #include "uvswarm/planner.hpp"
 #include "uvswarm/smoothing.hpp"
+#include "uvswarm/speed_plan.hpp"
 
 namespace uvswarm {
 
@@ -52,6 +53,7 @@ struct UavfParams {
   CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
   SmoothParams smooth;             ///< command smoothness between decisions (smoothing.hpp, §5.10)
   JerkProfileParams profile;       ///< smooth candidate set tried first (jerk_profile.hpp, §5.13)
+  SpeedPlanParams speed_plan;      ///< speed-plan candidates (speed_plan.hpp, §5.20)
   void validate() const;
 };
 
