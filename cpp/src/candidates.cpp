@@ -146,7 +146,7 @@ void rollout_candidate(const DroneState& s, const Candidate& c, const CandidateP
   if (!std::isnan(c.v_plan_mps)) {  // a speed plan (speed_plan.hpp, §5.20)
     thread_local std::vector<double> v;
     v.resize(w.size());
-    speed_plan_profile(c, 0.0, HUGE_VAL, p.rollout_dt_s, p.n_steps(), v.data());
+    speed_plan_profile(c, p.rollout_dt_s, p.n_steps(), v.data());
     rollout_speeds(s, v.data(), w.data(), p.rollout_dt_s, p.n_steps(), p_out);
     return;
   }

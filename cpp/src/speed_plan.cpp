@@ -37,8 +37,8 @@ KinematicLimits plan_limits(double v_min_mps, double v_max_mps, double a_lo_mps2
 
 }  // namespace
 
-void speed_plan_profile(const Candidate& c, double v_min_mps, double v_max_mps, double dt_s,
-                        int n_steps, double* v_out) {
+void speed_plan_profile(const Candidate& c, double dt_s, int n_steps, double* v_out) {
+  const double v_min_mps = c.plan_v_lo_mps, v_max_mps = c.plan_v_hi_mps;
   if (n_steps <= 0) return;
   v_out[0] = c.v_mps;
   if (std::isnan(c.v_plan_mps)) {
@@ -67,12 +67,11 @@ void rollout_speeds(const DroneState& s, const double* v_mps, const double* w_ra
   }
 }
 
-double speed_plan_mean_deviation(const Candidate& c, double v_min_mps, double v_max_mps,
-                                 double v_pref_mps, double dt_s, int n_steps) {
+double speed_plan_mean_deviation(const Candidate& c, double v_pref_mps, double dt_s, int n_steps) {
   if (n_steps <= 0) return 0.0;
   thread_local std::vector<double> v;
   v.resize(std::size_t(n_steps));
-  speed_plan_profile(c, v_min_mps, v_max_mps, dt_s, n_steps, v.data());
+  speed_plan_profile(c, dt_s, n_steps, v.data());
   double dev = 0.0;
   for (double x : v) dev += std::abs(x - v_pref_mps);
   return dev / double(n_steps);
@@ -160,6 +159,8 @@ std::size_t add_speed_plans(const SpeedPlanParams& p, const DroneState& s,
       c.plan_jerk_mps3 = jerk_mps3;
       c.plan_a_lo_mps2 = a_lo;
       c.plan_a_hi_mps2 = a_hi;
+      c.plan_v_lo_mps = lim.v_min_mps;
+      c.plan_v_hi_mps = lim.v_max_mps;
       turn_rate_profile(w0, wt, d_omega, K, nt, prof.data());
       double turned = 0.0;
       for (double wk : prof) turned += wk * cp.rollout_dt_s;
@@ -184,6 +185,8 @@ void copy_speed_plan(const Candidate& from, Candidate& to) {
   to.plan_jerk_mps3 = from.plan_jerk_mps3;
   to.plan_a_lo_mps2 = from.plan_a_lo_mps2;
   to.plan_a_hi_mps2 = from.plan_a_hi_mps2;
+  to.plan_v_lo_mps = from.plan_v_lo_mps;
+  to.plan_v_hi_mps = from.plan_v_hi_mps;
 }
 
 void announce_plan_profile(const Candidate& c, PlanDiagnostics& d) {

@@ -71,8 +71,7 @@ void score_one(const UavfParams& P, const PlanInput& in, const Scene& sc, double
                   : g.v_pref - std::abs(c.v_mps - c.v_ref_mps) -
                         std::abs(c.v_ref_mps - g.v_pref);
   if (!std::isnan(c.v_plan_mps))  // §5.20: a speed plan's speed term over the horizon
-    v_eval = g.v_pref - speed_plan_mean_deviation(c, in.limits.v_min_mps, in.limits.v_max_mps,
-                                                  g.v_pref, P.cand.rollout_dt_s, K);
+    v_eval = g.v_pref - speed_plan_mean_deviation(c, g.v_pref, P.cand.rollout_dt_s, K);
   s.terms.sigma_v = sigma_speed_profile(v_eval, w.data(), K, c.omega0_radps,
                                         P.cand.d_omega_step(), g.v_pref, in.limits);
   s.terms.sigma_h = sigma_heading(c.direction_rad, in.self.heading_rad);

@@ -64,6 +64,8 @@ struct Candidate {
   double plan_jerk_mps3 = 0.0;   ///< jerk limit of the profile [m/s³]
   double plan_a_lo_mps2 = 0.0;   ///< acceleration bounds of the profile [m/s²]
   double plan_a_hi_mps2 = 0.0;
+  double plan_v_lo_mps = 0.0;    ///< speed band of the profile (the plant's [v_min, v_max])
+  double plan_v_hi_mps = 0.0;
 };
 
 /// Turn-rate profile of the proportional heading law towards a direction e_0 = offset away:

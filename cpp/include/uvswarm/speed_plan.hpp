@@ -43,10 +43,10 @@ struct SpeedPlanParams {
 /// Speed profile of a speed-plan candidate c (finite c.v_plan_mps) over n_steps roll-out steps
 /// of dt_s: v_0 = c.v_mps (the command of the period, acceleration c.plan_a0_mps2), then
 /// a_k = jerk-limited tracking of c.v_plan_mps from (v_{k-1}, a_{k-1}) with jerk
-/// c.plan_jerk_mps3 and |a| <= c.plan_accel_mps2 (jerk_tracking_accel), v_k = v_{k-1} + a_k·dt.
-/// For a constant-speed candidate (NaN v_plan) every v_k = c.v_mps. Writes n_steps values.
-void speed_plan_profile(const Candidate& c, double v_min_mps, double v_max_mps, double dt_s,
-                        int n_steps, double* v_out);
+/// c.plan_jerk_mps3 within [c.plan_a_lo, c.plan_a_hi] and the speed band [c.plan_v_lo,
+/// c.plan_v_hi] (jerk_tracking_accel), v_k = v_{k-1} + a_k·dt. For a constant-speed candidate
+/// (NaN v_plan) every v_k = c.v_mps. Writes n_steps values.
+void speed_plan_profile(const Candidate& c, double dt_s, int n_steps, double* v_out);
 
 /// Rolls out a candidate with per-step speeds (G_B step by step as rollout_profile):
 /// p_{k+1} = p_k + v_k·dt·(cos, sin)(theta_k + w_k·dt/2). Writes n_steps + 1 positions.
@@ -55,8 +55,7 @@ void rollout_speeds(const DroneState& s, const double* v_mps, const double* w_ra
 
 /// Mean over the horizon of |v_k - v_pref| of candidate c's speed profile [m/s] (the speed term
 /// of sigma_v "evaluated over the horizon" for a speed plan).
-double speed_plan_mean_deviation(const Candidate& c, double v_min_mps, double v_max_mps,
-                                 double v_pref_mps, double dt_s, int n_steps);
+double speed_plan_mean_deviation(const Candidate& c, double v_pref_mps, double dt_s, int n_steps);
 
 /// True when some neighbour of in is above Safe (the speed plans are generated only then).
 bool speed_plan_wanted(const SpeedPlanParams& p, const PlanInput& in);
