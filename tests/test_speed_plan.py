@@ -61,7 +61,8 @@ def test_far_crossing_needs_no_turn_at_all():
                                         ("speed_plan_accel_mps2", math.nan),
                                         ("speed_plan_levels", 1), ("speed_plan_levels", 2.5),
                                         ("speed_plan_lookahead_s", 61.0),
-                                        ("speed_plan_waive_prune", 3)])
+                                        ("speed_plan_waive_prune", 3),
+                                        ("speed_plan_max_msg_age_s", -0.1)])
 def test_bad_speed_plan_parameters_name_the_field(name, value):
     pl = core.make_planner("uavf")
     with pytest.raises(ValueError, match=name):
@@ -75,3 +76,4 @@ def test_defaults_are_documented():
     assert pl.get_param("speed_plan_levels") == 5.0
     assert pl.get_param("speed_plan_lookahead_s") == 6.0
     assert pl.get_param("speed_plan_waive_prune") == 1.0
+    assert pl.get_param("speed_plan_max_msg_age_s") == 0.5

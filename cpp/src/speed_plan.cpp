@@ -18,6 +18,7 @@ void SpeedPlanParams::validate() const {
   UVSWARM_CHECK(n_levels >= 2 && n_levels <= 51,
                 "speed_plan_levels = " << n_levels << " (allowed: [2, 51])");
   check_range("speed_plan_lookahead_s", lookahead_s, 0.0, 60.0);
+  check_range("speed_plan_max_msg_age_s", max_msg_age_s, 0.0, 10.0);
   UVSWARM_CHECK(waive_prune == 0 || waive_prune == 1,
                 "speed_plan_waive_prune = " << waive_prune << " (allowed: 0 or 1)");
 }
@@ -83,6 +84,7 @@ bool speed_plan_wanted(const SpeedPlanParams& p, const PlanInput& in) {
   for (const NeighbourTrack& nb : *in.neighbours) {
     if (nb.threat == ThreatState::Safe) continue;
     if (!std::isfinite(nb.msg_age_s)) return false;  // a UV-only track: overtake, do not follow
+    if (nb.msg_age_s > p.max_msg_age_s) return false;  // a stale link: its plan is not known
     coop = true;
   }
   return coop;

@@ -137,6 +137,8 @@ const std::vector<Spec>& uavf_specs() {
                  "conflict look-ahead of a speed plan [s] (docs 5.20)"),
       UAVF_PARAM("speed_plan_waive_prune", speed_plan.waive_prune, 0, 1, true,
                  "1: a conflict-free speed plan pays no w_prune (docs 5.20)"),
+      UAVF_PARAM("speed_plan_max_msg_age_s", speed_plan.max_msg_age_s, 0, 10, false,
+                 "speed plans only while every threat's last message is this fresh [s] (docs 5.20)"),
   };
   return s;
 }

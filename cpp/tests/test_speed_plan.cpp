@@ -159,6 +159,8 @@ static void test_may_slow() {
   SpeedPlanParams sp;
   nbs = {nb_at(Vec2(40.0, -20.0), Vec2(0.0, 8.0))};
   EXPECT_TRUE(speed_plan_wanted(sp, in));
+  nbs[0].msg_age_s = 0.6;  // a stale link (lossy, late): the neighbour's plan is not known
+  EXPECT_TRUE(!speed_plan_wanted(sp, in));
   nbs[0].msg_age_s = HUGE_VAL;  // a UV-only track: overtake it, do not follow it
   EXPECT_TRUE(!speed_plan_wanted(sp, in));
   sp.enabled = 0;

@@ -36,6 +36,10 @@ struct SpeedPlanParams {
   double lookahead_s = 6.0;
   /// 1: a speed plan free of conflict on the look-ahead pays no w_prune (§5.20), [0, 1].
   int waive_prune = 1;
+  /// Speed plans only while every threatening neighbour's last state message is at most this
+  /// old [s], [0, 10]: yielding relies on the others' announced plans (lossy, late links:
+  /// the seed's candidates and the smooth set only).
+  double max_msg_age_s = 0.5;
   /// Throws std::invalid_argument naming the field and its allowed range.
   void validate() const;
 };
@@ -57,7 +61,9 @@ void rollout_speeds(const DroneState& s, const double* v_mps, const double* w_ra
 /// of sigma_v "evaluated over the horizon" for a speed plan).
 double speed_plan_mean_deviation(const Candidate& c, double v_pref_mps, double dt_s, int n_steps);
 
-/// True when some neighbour of in is above Safe (the speed plans are generated only then).
+/// True when p.enabled and some neighbour of in is above Safe, every such neighbour has sent
+/// a state message at most p.max_msg_age_s ago (none is a UV-only track: an intruder is
+/// overtaken, not followed) — the speed plans are generated only then.
 bool speed_plan_wanted(const SpeedPlanParams& p, const PlanInput& in);
 
 /// Appends the speed-plan candidates: per target speed (n_levels evenly over [v_min, v_max],
