@@ -80,8 +80,9 @@ def test_regression_no_orbit_around_the_goal():
     drone 0 reached its goal's neighbourhood 40° off its bearing at the braking speed
     sqrt(2|a_min|d) ≈ 7 m/s and orbited it 4-5 m away until t_max. The arrival turn rate
     (docs §5.17) caps the preferred speed at arrival_omega_radps x the radius of the arc onto the
-    goal; with it off the same encounter times out (on the tree of §5.17: the §5.18 rules,
-    which change this encounter's approach, off too; the closed-form witness below needs none)."""
+    goal; with it off the same encounter times out (on the tree of §5.17: the §5.18 rules and
+    the §5.20 speed plans, which change this encounter's approach, off too; the closed-form
+    witness below needs none)."""
     from uvswarm.campaign_run import task_id
     from uvswarm.campaign_safety import safety_tasks
     from uvswarm.campaign_spec import load_spec
@@ -92,7 +93,8 @@ def test_regression_no_orbit_around_the_goal():
     for omega in (1.0, 0.0):
         pp = {"arrival_omega_radps": omega}
         if omega == 0.0:
-            pp.update(tube_reach_cap=0, emergency_onset=0)
+            # §5.18's rules and §5.20's speed plans change this encounter's approach
+            pp.update(tube_reach_cap=0, emergency_onset=0, speed_plan=0)
         r = simulate(task.scenario, "uavf", seed=task.seed, **dict(task.options),
                      planner_params=pp)
         runs[omega] = compute_metrics(r)
