@@ -16,6 +16,7 @@
 #include "uvswarm/liveness.hpp"
 #include "uvswarm/planner.hpp"
 #include "uvswarm/smoothing.hpp"
+#include "uvswarm/speed_plan.hpp"
 
 namespace uvswarm {
 
@@ -54,6 +55,7 @@ struct UavfParams {
   SmoothParams smooth;             ///< command smoothness between decisions (smoothing.hpp, §5.10)
   JerkProfileParams profile;       ///< smooth candidate set tried first (jerk_profile.hpp, §5.13)
   FlowParams flow;                 ///< roundabout flow rule (flow_rule.hpp, §5.20)
+  SpeedPlanParams speed_plan;      ///< speed-plan candidates (speed_plan.hpp, §5.21)
   void validate() const;
 };
 
