@@ -37,6 +37,14 @@ void reachable_speeds(const KinematicLimits& lim, double v0_mps, double dt_s, do
   if (v_lo_mps > v_hi_mps) v_lo_mps = v_hi_mps = v0;
 }
 
+void set_profile_command(Candidate& c, const std::vector<double>& w, double heading_rad,
+                         double dt_s) {
+  double turned = 0.0;
+  for (double wk : w) turned += wk * dt_s;
+  c.omega_cmd_radps = w[0];
+  c.direction_rad = wrap_angle(heading_rad + turned);
+}
+
 void generate_candidates(const DroneState& s, const KinematicLimits& lim, double dt_s,
                          const CandidateParams& p, std::vector<Candidate>& out) {
   double v_lo = 0.0, v_hi = 0.0;
@@ -59,10 +67,7 @@ void generate_candidates(const DroneState& s, const KinematicLimits& lim, double
       c.omega_radps = std::abs(w) < 1e-12 ? 0.0 : w;
       c.omega0_radps = w0;
       turn_rate_profile(w0, c.omega_radps, p.d_omega_step(), K, nt, prof.data());
-      double turned = 0.0;
-      for (double wk : prof) turned += wk * p.rollout_dt_s;
-      c.omega_cmd_radps = prof[0];
-      c.direction_rad = wrap_angle(s.heading_rad + turned);
+      set_profile_command(c, prof, s.heading_rad, p.rollout_dt_s);
       out.push_back(c);
     }
   }

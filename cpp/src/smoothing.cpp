@@ -76,10 +76,7 @@ void add_hold_candidates(const SmoothParams& p, const DroneState& s, const Kinem
       c.omega_radps = w0;
       c.n_turn_steps = -1;
       turn_rate_profile(c.omega0_radps, w0, cp.d_omega_step(), K, nt, prof.data());
-      double turned = 0.0;
-      for (double wk : prof) turned += wk * cp.rollout_dt_s;
-      c.omega_cmd_radps = prof[0];
-      c.direction_rad = wrap_angle(s.heading_rad + turned);
+      set_profile_command(c, prof, s.heading_rad, cp.rollout_dt_s);
       out.push_back(c);
     }
     i = j;

@@ -164,10 +164,7 @@ std::size_t add_speed_plans(const SpeedPlanParams& p, const DroneState& s,
       c.plan_v_lo_mps = lim.v_min_mps;
       c.plan_v_hi_mps = lim.v_max_mps;
       turn_rate_profile(w0, wt, d_omega, K, nt, prof.data());
-      double turned = 0.0;
-      for (double wk : prof) turned += wk * cp.rollout_dt_s;
-      c.omega_cmd_radps = prof[0];
-      c.direction_rad = wrap_angle(s.heading_rad + turned);
+      set_profile_command(c, prof, s.heading_rad, cp.rollout_dt_s);
       cands.push_back(c);
     }
   }

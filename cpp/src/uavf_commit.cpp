@@ -85,10 +85,7 @@ Candidate primitive_candidate(double v_mps, double omega_radps, int n_turn_steps
   out.n_turn_steps = n_turn_steps;
   std::vector<double> w;
   candidate_profile(out, cand, w);
-  double turned = 0.0;
-  for (double wk : w) turned += wk * cand.rollout_dt_s;
-  out.omega_cmd_radps = w[0];
-  out.direction_rad = wrap_angle(in.self.heading_rad + turned);
+  set_profile_command(out, w, in.self.heading_rad, cand.rollout_dt_s);
   return out;
 }
 

@@ -97,10 +97,7 @@ void append_level(double v, double v_ref, const std::vector<double>& targets, do
     c.d_omega_step = d_omega;
     c.v_ref_mps = v_ref;
     turn_rate_profile(w0, wt, d_omega, K, nt, prof.data());
-    double turned = 0.0;
-    for (double wk : prof) turned += wk * cp.rollout_dt_s;
-    c.omega_cmd_radps = prof[0];
-    c.direction_rad = wrap_angle(s.heading_rad + turned);
+    set_profile_command(c, prof, s.heading_rad, cp.rollout_dt_s);
     out.push_back(c);
   }
 }

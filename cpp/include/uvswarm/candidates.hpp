@@ -82,6 +82,12 @@ void heading_law_profile(double omega0_radps, double offset_rad, double gain_ps,
 void turn_rate_profile(double omega0_radps, double omega_target_radps, double d_omega_radps,
                        int n_steps, int n_turn_steps, double* w_out);
 
+/// A candidate's first-step command and direction from its turn-rate profile w (one value per
+/// roll-out step of dt_s): omega_cmd = w[0], direction = wrap(heading + sum_k w_k·dt_s), the
+/// heading at the end of the roll-out (the arc kinematics of §1).
+void set_profile_command(Candidate& c, const std::vector<double>& w, double heading_rad,
+                         double dt_s);
+
 /// The profile of candidate c (omega0 = c.omega0_radps, d_omega = p.d_omega_step(), turning
 /// steps c.n_turn_steps or p.n_turn_steps() when -1), into w_out (resized to p.n_steps()).
 void candidate_profile(const Candidate& c, const CandidateParams& p, std::vector<double>& w_out);
