@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "bind_util.hpp"
 #include "uvswarm/check.hpp"
 #include "uvswarm/ct_model.hpp"
 #include "uvswarm/imm.hpp"
@@ -21,7 +20,6 @@
 
 namespace py = pybind11;
 using namespace uvswarm;
-using uvswarm_py::check_all_finite;
 
 namespace {
 

@@ -4,7 +4,6 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "bind_util.hpp"
 #include "uvswarm/ca_linear.hpp"
 #include "uvswarm/check.hpp"
 #include "uvswarm/imm_reach.hpp"
@@ -77,8 +76,8 @@ void bind_scale(py::module_& m) {
   m.def(
       "ca_linear_predict",
       [](CaVec6 x, CaMat6 P, double dt_s, double q_jerk) {
-        uvswarm_py::check_all_finite("x", x);
-        uvswarm_py::check_all_finite("P", P);
+        check_all_finite("x", x);
+        check_all_finite("P", P);
         check_nonnegative("dt_s", dt_s);
         check_positive("q_jerk", q_jerk);
         ca_predict(x, P, dt_s, q_jerk);
@@ -89,9 +88,9 @@ void bind_scale(py::module_& m) {
   m.def(
       "ca_linear_update_state",
       [](CaVec6 x, CaMat6 P, const Eigen::Vector4d& z, const Eigen::Vector4d& sigma) {
-        uvswarm_py::check_all_finite("x", x);
-        uvswarm_py::check_all_finite("P", P);
-        uvswarm_py::check_all_finite("z", z);
+        check_all_finite("x", x);
+        check_all_finite("P", P);
+        check_all_finite("z", z);
         for (int k = 0; k < 4; ++k) check_positive("sigma", sigma(k));
         const double nis = ca_update_state(x, P, z, sigma);
         return py::make_tuple(x, P, nis);
@@ -102,8 +101,8 @@ void bind_scale(py::module_& m) {
   m.def(
       "ca_position_horizon",
       [](const CaVec6& x, const CaMat6& P, double q_jerk, double dt_s, std::size_t n) {
-        uvswarm_py::check_all_finite("x", x);
-        uvswarm_py::check_all_finite("P", P);
+        check_all_finite("x", x);
+        check_all_finite("P", P);
         check_positive("q_jerk", q_jerk);
         check_positive("dt_s", dt_s);
         UVSWARM_CHECK(n >= 1 && n <= 100000, "n = " << n << " (allowed: [1, 100000])");

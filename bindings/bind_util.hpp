@@ -53,13 +53,6 @@ inline std::vector<uvswarm::Vec2> to_points(const DArray& a, const char* field) 
   return out;
 }
 
-/// Throws ValueError naming `field` unless every entry of the Eigen object is finite.
-template <class Derived>
-void check_all_finite(const char* field, const Eigen::DenseBase<Derived>& m) {
-  if (!m.allFinite())
-    throw std::invalid_argument(std::string(field) + " contains a non-finite value (allowed: finite numbers)");
-}
-
 /// vector<Vec2> -> (n, 2) array.
 inline py::array_t<double> from_points(const std::vector<uvswarm::Vec2>& v) {
   py::array_t<double> out({static_cast<py::ssize_t>(v.size()), py::ssize_t(2)});

@@ -64,4 +64,15 @@ inline void check_finite(const char* field, double value) {
   }
 }
 
+/// Every entry of a vector or matrix (anything with allFinite(), e.g. an Eigen object) must be
+/// finite: "x contains a non-finite value (allowed: finite numbers)".
+template <class Matrix>
+void check_all_finite(const char* field, const Matrix& m) {
+  if (!m.allFinite()) {
+    std::ostringstream os;
+    os << field << " contains a non-finite value (allowed: finite numbers)";
+    throw std::invalid_argument(os.str());
+  }
+}
+
 }  // namespace uvswarm
