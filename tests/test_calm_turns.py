@@ -107,7 +107,10 @@ def test_link_grace_removes_the_r2_transient_in_scenario1():
     intruder check found every straight candidate in conflict over its 8 s and the drone
     swerved at up to 4 rad/s (§5.16)."""
     with_grace = [_turn_spikes(s, {}) for s in (6, 7)]
-    without = [_turn_spikes(s, {"noncoop_grace_s": 0.0}) for s in (6, 7)]
+    # §5.22's rules (the hard check at the estimate's error, its deferral) remove most of the
+    # same transient on their own, so the witness switches them off as well
+    without = [_turn_spikes(s, {"noncoop_grace_s": 0.0, "noncoop_estimate_sigma": 0,
+                                "noncoop_defer_s": 0.0}) for s in (6, 7)]
     # 2 rad/s: half the swerve's 4 rad/s; the passing turn at ~10 m (seed 6: 1.44 rad/s for one
     # period, status Ok) is the encounter itself, not the transient at R2
     assert all(n == 0 and w_max < 2.0 for n, w_max in with_grace)

@@ -19,6 +19,9 @@ void BrakingParams::validate() const {
   check_range("noncoop_horizon_s", noncoop_horizon_s, 0.0, 60.0);
   UVSWARM_CHECK(tube_reach_cap == 0 || tube_reach_cap == 1,
                 "tube_reach_cap = " << tube_reach_cap << " (allowed: 0 or 1)");
+  UVSWARM_CHECK(noncoop_estimate_sigma == 0 || noncoop_estimate_sigma == 1,
+                "noncoop_estimate_sigma = " << noncoop_estimate_sigma << " (allowed: 0 or 1)");
+  check_range("noncoop_defer_s", noncoop_defer_s, 0.0, 60.0);
 }
 
 int braking_steps(double v_mps, const KinematicLimits& lim, double dt_s) {

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 
+#include "noncoop_escape.hpp"
 #include "uavf_commit.hpp"
 #include "uavf_depth.hpp"
 #include "uavf_scene.hpp"
@@ -145,7 +146,10 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   rollout_candidate(in.self, c, P.cand, path.p_m.data());
   horizon_contact(P, in, sc, path, e.t_all, e.t_nc);
   e.t_hard = P.brake.enabled ? e.t_nc : e.t_all;
-  if (!std::isinf(e.t_hard)) return e;
+  if (!std::isinf(e.t_hard)) {  // §5.22: a late conflict with an open escape stays soft
+    if (!noncoop_deferrable(P, in, sc, c, e.t_nc)) return e;
+    e.t_hard = HUGE_VAL;  // t_nc is in t_all: the time-to-contact term sees it
+  }
   e.t_all = std::min(e.t_all, obstacle_contact_ahead(P, in, c));
   if (!std::isnan(c.v_plan_mps)) e.t_all = speed_plan_contact(P, in, sc, path, e.t_all);  // §5.21
   if (s.prune_waivable && !std::isinf(e.t_all)) lb += P.live.w_prune;  // not free: it pays

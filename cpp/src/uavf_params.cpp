@@ -68,6 +68,12 @@ const std::vector<Spec>& uavf_specs() {
                  "a UV-only track inside that range for less than this is not hard yet [s]"),
       UAVF_PARAM("tube_reach_cap", brake.tube_reach_cap, 0, 1, true,
                  "1: braking tubes capped by a braking drone's reach from its sigma disc (docs 5.18)"),
+      UAVF_PARAM("noncoop_estimate_sigma", brake.noncoop_estimate_sigma, 0, 1, true,
+                 "1: close UV-only tracks hard-checked at the estimate's k(sigma_p + sigma_v t), "
+                 "at most the prediction's (docs 5.22)"),
+      UAVF_PARAM("noncoop_defer_s", brake.noncoop_defer_s, 0, 60, false,
+                 "a close UV-only track met this late or later is soft while an escape stays "
+                 "free [s], 0 = always hard (docs 5.22)"),
       UAVF_PARAM("noncoop_horizon_s", brake.noncoop_horizon_s, 0, 60, false,
                  "look-ahead of that hard check, own roll-out continued straight [s]"),
       UAVF_PARAM("w_ttc", live.w_ttc, 0, 1e3, false, "weight of the time-to-contact term"),

@@ -219,6 +219,10 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
       for (int k = 0; k <= K; ++k) extra[std::size_t(k)] = sp + sv * dt * double(k);
     } else if (!hard_nc) {  // far UV-only track: soft look-ahead at its current error
       std::fill(extra.begin(), extra.end(), sp);
+    } else if (P.brake.noncoop_estimate_sigma) {  // §5.22: the estimate's error, straight on
+      const double sv = P.sigma_scale * max_sigma_radius(nb.vel_cov_m2ps2);
+      for (int k = 0; k <= K_nb; ++k)
+        extra[std::size_t(k)] = std::min(extra[std::size_t(k)], sp + sv * dt * double(k));
     }
     for (int k = 0; k <= K_nb; ++k)
       extra[std::size_t(k)] += P.deviation_growth_mps * dt * double(std::min(k, K));

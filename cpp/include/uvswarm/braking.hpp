@@ -44,6 +44,17 @@ struct BrakingParams {
   int tube_reach_cap = 1;        ///< 1: a neighbour's braking tube is capped by the reach of any
                                  ///< braking drone within the limits from its k-sigma position
                                  ///< disc (docs §5.18; 0 = uncapped velocity error), [0, 1]
+  int noncoop_estimate_sigma = 1; ///< 1: the hard check of a close UV-only track inflates its
+                                 ///< predicted path by at most k·(sigma_p + sigma_v·t), the
+                                 ///< track estimate's own error carried at constant velocity (a
+                                 ///< straight-flying intruder, the case §5.7 guarantees), not by
+                                 ///< the predictor's process-noise growth (docs §5.22; 0 = the
+                                 ///< prediction covariance alone), [0, 1]
+  double noncoop_defer_s = 2.5;  ///< a close UV-only track first met at t >= this on a
+                                 ///< candidate's roll-out is no hard conflict yet while an
+                                 ///< escape turn after the candidate's first period stays free
+                                 ///< of it (the conflict is soft until then; docs §5.22; 0 =
+                                 ///< always hard) [s], [0, 60]
   void validate() const;
 };
 
