@@ -114,3 +114,23 @@ def test_fair_overtaking_turns_less_and_stays_safe():
     assert min(m.min_separation_m for m in new) > 3.0
     assert np.mean([m.turn_rate_rms_radps for m in new]) < 0.40
     assert np.mean([m.turn_rate_rms_radps for m in old]) > 0.45
+
+
+def test_clearance_term_bad_values_and_default_off():
+    pl = core.make_planner("uavf")
+    assert pl.get_param("w_clearance") == 0.0 and pl.get_param("clearance_m") == 3.0
+    for name, bad in (("w_clearance", -1.0), ("w_clearance", 1e4), ("clearance_m", 0.0),
+                      ("clearance_m", 101.0), ("clearance_m", math.nan)):
+        with pytest.raises(ValueError, match=name):
+            pl.set_param(name, bad)
+
+
+def test_clearance_term_keeps_head_on_pairs_off_the_contact_radius():
+    """Two fair head-on encounters: with w_clearance 3 the pair passes wider (the cheapest
+    conflict-free plan no longer grazes the inflated contact radius, where track noise flipped
+    it into conflict and back) and with less jerk; both arrive without contact."""
+    for i in (0, 2):
+        off, on = _fair_run("head_on", i), _fair_run("head_on", i, {"w_clearance": 3.0})
+        assert off.success and on.success
+        assert on.min_separation_m > off.min_separation_m + 1.0
+        assert on.jerk_rms_mps3 < off.jerk_rms_mps3

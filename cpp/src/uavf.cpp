@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 
+#include "clearance_cost.hpp"
 #include "noncoop_escape.hpp"
 #include "uavf_commit.hpp"
 #include "uavf_depth.hpp"
@@ -168,6 +169,8 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
   const double T = P.cand.horizon_s;
   e.J = lb + P.live.w_ttc * (1.0 - std::min(e.t_all, T) / T) +
         P.live.w_side * wrong_side(P, in, sc, path, k_arr + 1);
+  if (P.w_clearance > 0.0)  // §5.22: no grazing of the contact radius
+    e.J += P.w_clearance * clearance_shortfall(P, in, sc, path, k_arr + 1, P.clearance_m);
   return e;
 }
 

@@ -43,6 +43,10 @@ const std::vector<Spec>& uavf_specs() {
                  "speed near the goal <= this x radius of the arc onto it; 0 = off (docs 5.17)"),
       UAVF_PARAM("emergency_onset", emergency_onset, 0, 1, true,
                  "1: Emergency replanning only when a neighbour becomes Emergency (docs 5.18)"),
+      UAVF_PARAM("w_clearance", w_clearance, 0, 1e3, false,
+                 "weight of the soft clearance term (docs 5.22)"),
+      UAVF_PARAM("clearance_m", clearance_m, 1e-3, 100, false,
+                 "clearance scale D of that term [m] (docs 5.22)"),
       UAVF_PARAM("sigma_scale", sigma_scale, 0, 10, false, "k in k-sigma inflation"),
       UAVF_PARAM("emergency_ttc_s", emergency_ttc_s, 0, 30, false,
                  "EmergencyStop below this time to contact [s]"),
@@ -179,6 +183,8 @@ void UavfParams::validate() const {
   check_range("arrival_omega_radps", arrival_omega_radps, 0.0, 100.0);
   UVSWARM_CHECK(emergency_onset == 0 || emergency_onset == 1,
                 "emergency_onset = " << emergency_onset << " (allowed: 0 or 1)");
+  check_range("w_clearance", w_clearance, 0.0, 1e3);
+  check_range("clearance_m", clearance_m, 1e-3, 100.0);
   check_range("sigma_scale", sigma_scale, 0.0, 10.0);
   check_range("emergency_ttc_s", emergency_ttc_s, 0.0, 30.0);
   check_range("deviation_growth_mps", deviation_growth_mps, 0.0, 10.0);

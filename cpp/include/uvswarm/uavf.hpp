@@ -49,6 +49,11 @@ struct UavfParams {
   int obstacle_reach = 1;          ///< 1: soft obstacle conflicts over the distance v_pref·T
                                    ///< whatever the candidate's speed (obstacle_reach.hpp,
                                    ///< docs §5.14); 0: over its own roll-out, [0, 1]
+  /// Weight of the soft clearance term w·max_j max(0, 1 - m_j/clearance_m) of the selection
+  /// score, m_j the roll-out's closest approach to partner j beyond contact (docs §5.22), [0, 1e3];
+  /// 0 = off (the default: it trades head-on jerk for S2 turn rate and dense makespan).
+  double w_clearance = 0.0;
+  double clearance_m = 3.0;        ///< its clearance scale D [m], (0, 100]
   BrakingParams brake;             ///< braking safety (braking.hpp, docs §5.7)
   LivenessParams live;             ///< time-to-contact cost, passing side, stuck recovery (§5.8)
   CommitParams commit;             ///< plan commitment and its hysteresis (commitment.hpp, §5.9)
