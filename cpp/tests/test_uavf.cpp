@@ -89,6 +89,7 @@ void test_chosen_is_collision_free(int backend) {
   UavfPlanner pl;
   pl.set_param("sweep_backend", backend);  // 0 analytic, 1 FCL
   pl.set_param("noncoop_range_m", 1e4);  // UV-only tracks at any range: hard horizon check
+  pl.set_param("noncoop_defer_s", 0.0);  // always hard: no deferral while an escape is open (§5.22)
   for (double vy : {6.0, 8.0, 10.0}) {
     // Crossing neighbour on a collision course with straight flight (meets at (24, 0) at 3 s).
     std::vector<NeighbourTrack> nbs = {track({24, -3 * vy}, {0, vy}, ThreatState::PotentialDanger)};
@@ -112,6 +113,9 @@ void test_uncertainty_inflation() {
   pl.set_param("rho_n_m", 5.0);  // keep the histogram out of it: only the sweep decides
   pl.set_param("noncoop_range_m", 1e4);  // the neighbour (40 m, UV only) is hard-checked
   pl.set_param("deviation_growth_mps", 0.0);  // isolate the covariance inflation
+  // the prediction's covariance, not the estimate's error (the track has none), no deferral
+  pl.set_param("noncoop_estimate_sigma", 0.0);
+  pl.set_param("noncoop_defer_s", 0.0);
   PlannerMemory m1;
   const PlanOutput o1 = pl.plan(in, m1);
   EXPECT_TRUE(o1.omega_cmd_radps == 0.0);
