@@ -9,6 +9,7 @@
 #include <random>
 
 #include "uvswarm/ct_horizon.hpp"
+#include "uvswarm/ct_reach.hpp"
 #include "uvswarm/ct_horizon_generic.hpp"
 #include "uvswarm/horizon.hpp"
 #include "uvswarm/imm.hpp"
@@ -29,6 +30,10 @@ int main(int argc, char** argv) {
     Mat7 A;
     for (int i = 0; i < 7; ++i)
       for (int j = 0; j < 7; ++j) A(i, j) = 0.3 * g(rng);
+    if (t % 2 == 1) {  // half the tracks like the simulator's far UV-only ones: the turn rate
+      A.row(6) *= 0.05;  // weakly correlated with the rest, its own sigma about 1 rad/s
+      A(6, 6) = 1.0;
+    }
     xs.push_back(x);
     Ps.push_back(symmetrised(Mat7(A * A.transpose() + 0.01 * Mat7::Identity())));
   }
@@ -48,8 +53,22 @@ int main(int argc, char** argv) {
     sink -= m.back().x();
   }
   const double t2 = thread_cpu_time_us();
-  const double a = (t1 - t0) / n_tracks, b = (t2 - t1) / n_tracks;
-  std::printf("CT horizon, 31 samples, CPU per track: generic %.2f us, SoA %.2f us (%.2fx) "
-              "[sink %g]\n", a, b, a / b, sink);
+  std::vector<CtSampleBound> bounds;  // the envelope's CT mode (ct_reach.hpp, fifth pass)
+  CtReachScale scale;
+  for (int t = 0; t < n_tracks; ++t) {
+    if (ct_mode_bounds(xs[t], Ps[t], 0.3, 2.0, f_a, f_w, dt, n, HUGE_VAL, bounds, scale))
+      sink += bounds.back().slack_m2;
+  }
+  const double t3 = thread_cpu_time_us();
+  for (int t = 0; t < n_tracks; ++t) {
+    if (ct_mode_bounds(xs[t], Ps[t], 0.3, 2.0, f_a, f_w, dt, n, kCtExactPairRotation, bounds, scale))
+      sink += bounds.back().slack_m2;
+  }
+  const double t4 = thread_cpu_time_us();
+  const double a = (t1 - t0) / n_tracks, b = (t2 - t1) / n_tracks, e = (t3 - t2) / n_tracks;
+  const double x = (t4 - t3) / n_tracks;
+  std::printf("CT horizon, 31 samples, CPU per track: generic %.2f us, SoA %.2f us (%.2fx); "
+              "its bound (ct_mode_bounds): every pair by Taylor %.2f us, with exact pairs "
+              "%.2f us [sink %g]\n", a, b, a / b, e, x, sink);
   return 0;
 }

@@ -1,6 +1,8 @@
 /// @file bind_scale.cpp
 /// @brief Bindings of the issue-10 kernels: exact linear CA operations (ca_linear.hpp) and the
 /// closest-approach reachability bound (reachability.hpp), for the oracle and property tests.
+#include <string>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -44,17 +46,23 @@ void bind_scale(py::module_& m) {
   m.def(
       "imm_prediction_envelope",
       [](const std::vector<Vec7>& xs, const std::vector<Mat7>& Ps, const std::vector<double>& mu,
-         const TrackManagerParams& p, double t0_s, double dt_s, std::size_t n) -> py::object {
+         const TrackManagerParams& p, double t0_s, double dt_s, std::size_t n,
+         const std::string& method) -> py::object {
         UVSWARM_CHECK(n >= 1 && n <= 100000, "n = " << n << " (allowed: [1, 100000])");
+        UVSWARM_CHECK(method == "pairs" || method == "linear",
+                      "method = '" << method << "' (allowed: 'pairs', 'linear')");
         PredictionEnvelope env;
-        if (!imm_prediction_envelope(imm_state_of(xs, Ps, mu), p, t0_s, dt_s, n, env))
+        if (!imm_prediction_envelope(imm_state_of(xs, Ps, mu), p, t0_s, dt_s, n, env, nullptr,
+                                     method == "pairs" ? EnvelopeMethod::Pairs
+                                                       : EnvelopeMethod::Linear))
           return py::none();
         return py::make_tuple(env.ref_m, env.e_m, env.lambda_m2);
       },
       py::arg("xs"), py::arg("Ps"), py::arg("mu"), py::arg("params"), py::arg("t0_s"),
-      py::arg("dt_s"), py::arg("n"),
+      py::arg("dt_s"), py::arg("n"), py::arg("method") = "pairs",
       "Envelope (ref_m, e_m, lambda_m2) of turn_track_trajectory's first n samples, or None "
-      "(no claim); imm_reach.hpp.");
+      "(no claim); method 'pairs' (fifth pass, ct_reach.hpp) or 'linear' (fourth pass); "
+      "imm_reach.hpp.");
   m.def(
       "envelope_closest_approach_lower_bound",
       [](const PredictedTrajectory& self, const std::vector<Vec2>& ref,

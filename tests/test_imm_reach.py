@@ -53,16 +53,17 @@ def state(rng: np.random.Generator, model: str):
        tau_acc=st.sampled_from([0.0, 0.5, 3.0]), tau_omega=st.sampled_from([0.0, 0.5, 3.0]),
        dt=st.sampled_from([0.05, 0.1, 0.25]), horizon=st.sampled_from([0.1, 1.0, 3.0, 6.0]),
        sigma_scale=st.sampled_from([0.0, 1.0, 2.0]), speed=st.floats(0.0, 12.0),
-       omega=st.floats(-2.0, 2.0), heading=st.floats(-math.pi, math.pi))
+       omega=st.floats(-2.0, 2.0), heading=st.floats(-math.pi, math.pi),
+       method=st.sampled_from(["pairs", "linear"]))
 def test_envelope_holds_the_horizon_and_bound_has_no_false_negatives(
-        seed, model, tau_acc, tau_omega, dt, horizon, sigma_scale, speed, omega, heading):
+        seed, model, tau_acc, tau_omega, dt, horizon, sigma_scale, speed, omega, heading, method):
     rng = np.random.default_rng(seed)
     xs, Ps, mu = state(rng, model)
     p = params(model, tau_acc, tau_omega)
     t0 = float(rng.uniform(0.0, 100.0))
     tr = core.turn_track_trajectory(xs, Ps, mu, p, t0, horizon, dt)
     n = len(tr.mean_m)
-    env = core.imm_prediction_envelope(xs, Ps, mu, p, t0, dt, n)
+    env = core.imm_prediction_envelope(xs, Ps, mu, p, t0, dt, n, method)
     assert env is not None  # finite, SPD, non-negative weights: a claim is expected
     ref, e, lam = (np.asarray(v) for v in env)
     mean = np.asarray(tr.mean_m)
@@ -90,11 +91,38 @@ def test_envelope_is_tight_for_a_quiet_straight_track():
     assert ca.d_min_m - 1.0 < lb <= ca.d_min_m
 
 
+def test_pairs_envelope_is_tight_for_a_far_uv_only_turning_track():
+    """The fifth pass: a far UV-only track as the simulator holds them (turn rate known to about
+    1 rad/s, weakly correlated, metres of position and velocity uncertainty, turning at
+    0.3 rad/s). The pairs' bound on sigma is within 10 % of the exact one at every sample and
+    clearly tighter than the linear (fourth pass) bound; both still hold."""
+    rng = np.random.default_rng(5)
+    x = np.array([40.0, -20.0, -2.5, 1.5, 0.3, -0.2, 0.3])
+    A = np.diag([2.0, 2.0, 1.2, 1.2, 0.8, 0.8, 1.0]) + 0.05 * rng.standard_normal((7, 7))
+    P = A @ A.T
+    p = params("imm", 0.5, 0.5)
+    tr = core.turn_track_trajectory([x, x], [P, P], [0.3, 0.7], p, 0.0, 3.0, 0.1)
+    exact = np.sqrt(np.linalg.eigvalsh(np.asarray(tr.cov_m2))[:, -1])
+    sig = {}
+    for method in ("pairs", "linear"):
+        ref, e, lam = core.imm_prediction_envelope([x, x], [P, P], [0.3, 0.7], p, 0.0, 0.1, 31,
+                                                   method)
+        assert np.all(np.linalg.norm(np.asarray(tr.mean_m) - np.asarray(ref), axis=1) <= e)
+        sig[method] = np.sqrt(np.asarray(lam))
+        assert np.all(sig[method] >= exact)
+    assert np.all(sig["pairs"] <= 1.1 * exact)
+    assert sig["linear"][-1] > 1.2 * sig["pairs"][-1]
+    with pytest.raises(ValueError, match="method"):
+        core.imm_prediction_envelope([x, x], [P, P], [0.3, 0.7], p, 0.0, 0.1, 31, "exact")
+
+
 def test_envelope_makes_no_claim_on_bad_states():
     p = params("imm", 0.5, 0.5)
     x = np.zeros(7)
     bad = -np.eye(7)  # not positive definite: the horizon throws, the envelope makes no claim
-    assert core.imm_prediction_envelope([x, x], [np.eye(7), bad], [0.5, 0.5], p, 0, 0.1, 31) is None
+    for method in ("pairs", "linear"):
+        assert core.imm_prediction_envelope([x, x], [np.eye(7), bad], [0.5, 0.5], p, 0, 0.1, 31,
+                                            method) is None
     nan = x.copy()
     nan[0] = np.nan
     assert core.imm_prediction_envelope([nan, x], [np.eye(7)] * 2, [0.5, 0.5], p, 0, 0.1, 31) is None

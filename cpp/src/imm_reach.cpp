@@ -7,6 +7,7 @@
 #include <exception>
 #include <vector>
 
+#include "uvswarm/ct_reach.hpp"
 #include "uvswarm/ukf.hpp"
 
 namespace uvswarm {
@@ -15,6 +16,7 @@ namespace {
 constexpr int kS = UnscentedKalmanFilter<7>::kS;  // 15 sigma points
 constexpr double kMaxMagnitude = 1e12;            // beyond: no claim (round-off, overflow)
 constexpr double kRelMargin = 1e-8;               // relative round-off margin of the bound
+constexpr double kPairsGate = 0.6;  // try the pairs' bound when the linear one clears at 0.6 sigma
 
 /// Per-sample time functions of the horizon at tau_k = k dt (k < n): g of the CA rows (Singer
 /// or tau^2/2, as imm_tracker.cpp), the two noise factors, the decay integrals B, A (of
@@ -183,6 +185,32 @@ ModeSample ct_sample(const CtTerms& c, const TimeFns& tf, double tau, std::size_
   return s;
 }
 
+/// Largest eigenvalue of the symmetric 2x2 [[c00, c01], [c01, c11]].
+double lambda_max2(double c00, double c01, double c11) {
+  const double h = 0.5 * (c00 - c11);
+  return 0.5 * (c00 + c11) + std::sqrt(h * h + c01 * c01);
+}
+
+/// The CA mode at sample k: reference point (its exact mean) and the exact 2x2 covariance
+/// H P H^T + q_jerk tau^5/20 I (entries c00, c01, c11).
+struct CaSample {
+  Vec2 ref;
+  double c00 = 0.0, c01 = 0.0, c11 = 0.0;
+};
+
+CaSample ca_exact(const CaTerms& c, const TimeFns& tf, double tau, std::size_t k) {
+  const double g = tf.g[k];
+  CaSample s;
+  s.ref = c.p + tau * c.v + g * c.a;
+  const Mat2 C = c.P00 + tau * c.P01 + g * c.P02 + (tau * tau) * c.P11 + (tau * g) * c.P12 +
+                 (g * g) * c.P22;
+  const double q = c.q_jerk * tf.q5[k];
+  s.c00 = C(0, 0) + q;
+  s.c11 = C(1, 1) + q;
+  s.c01 = 0.5 * (C(0, 1) + C(1, 0));
+  return s;
+}
+
 /// Minimum over s in [0, 1] of |d0 + s (d1 - d0)| (fence.cpp's segment_min).
 double segment_min(const Vec2& d0, const Vec2& d1) {
   const Vec2 dd = d1 - d0;
@@ -204,8 +232,9 @@ double segment_bound(const PredictedTrajectory& self, const PredictionEnvelope& 
   return d - kRelMargin * scale;
 }
 
-bool envelope_impl(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
-                   std::size_t n, PredictionEnvelope& env, const EnvelopeProbe* probe) {
+bool linear_envelope(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
+                     std::size_t n, PredictionEnvelope& env, const EnvelopeProbe* probe,
+                     bool* promising) {
   if (n == 0 || p.model == TrackModel::CA || !(dt > 0.0) || !std::isfinite(dt) ||
       !std::isfinite(t0_s))
     return false;
@@ -277,6 +306,102 @@ bool envelope_impl(const ImmState& st, const TrackManagerParams& p, double t0_s,
   };
   if (probe && n >= 2 && probe->self && probe->self->size() >= n) {  // the last segment first
     if (!sample(n - 2) || !sample(n - 1)) return false;
+    if (!(segment_bound(*probe->self, env, n - 1, probe->sigma_scale) > probe->beyond_m)) {
+      // worth the pairs' bound (about 1.4x tighter in sigma, docs fifth pass)?
+      if (promising)
+        *promising = segment_bound(*probe->self, env, n - 1, kPairsGate * probe->sigma_scale) >
+                     probe->beyond_m;
+      return false;
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (!sample(k)) return false;
+  return true;
+}
+
+/// The pairs' envelope (docs, fifth pass): the CT mode by ct_reach.hpp, the CA mode's exact
+/// 2x2 covariance, the mixture's spread as a matrix.
+bool pairs_envelope(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
+                    std::size_t n, PredictionEnvelope& env, const EnvelopeProbe* probe) {
+  if (n == 0 || p.model == TrackModel::CA || !(dt > 0.0) || !std::isfinite(dt) ||
+      !std::isfinite(t0_s))
+    return false;
+  const std::size_t M = p.model == TrackModel::CT ? 1 : 2;  // modes CA + CT, or CT alone
+  if (st.x.size() != M || st.P.size() != M || st.mu.size() != M) return false;
+  double mu[2] = {st.mu[0], M == 2 ? st.mu[1] : 0.0};
+  if (!(mu[0] >= 0.0) || !(mu[1] >= 0.0) || !std::isfinite(mu[0] + mu[1])) return false;
+  CaTerms ca;
+  if (M == 2) ca = ca_terms(st.x[0], st.P[0], p.q_jerk);
+  if (M == 2 && !(ca.p.allFinite() && ca.v.allFinite() && ca.a.allFinite())) return false;
+  // the CT mode: ct_reach.hpp (pairs of sigma points about the centre's flow)
+  thread_local std::vector<CtSampleBound> ct;
+  CtReachScale cs;
+  const bool probing = probe && n >= 2 && probe->self && probe->self->size() >= n;
+  if (!ct_mode_bounds(st.x[M - 1], Mat7(st.P[M - 1]), p.ct_q_jerk, p.q_omega,
+                      decay(dt, p.horizon_tau_acc_s), decay(dt, p.horizon_tau_omega_s), dt, n,
+                      kCtExactPairRotation, ct, cs))
+    return false;
+  double Pi[2][2] = {{1.0, 0.0}, {0.0, 1.0}};  // mode_transition (imm.hpp) for two modes
+  if (M == 2) {
+    const double s0 = std::exp(-dt / p.sojourn_ca_s), s1 = std::exp(-dt / p.sojourn_ct_s);
+    Pi[0][0] = s0, Pi[0][1] = 1.0 - s0, Pi[1][0] = 1.0 - s1, Pi[1][1] = s1;
+  }
+  const double tau_a = p.horizon_tau_acc_s > 0.0 ? p.horizon_tau_acc_s : HUGE_VAL;
+  const TimeFns& tf = time_fns(dt, tau_a, decay(dt, p.horizon_tau_acc_s),
+                               decay(dt, p.horizon_tau_omega_s), n);
+  const double v_max = std::max(cs.v_max, M == 2 ? ca.v.norm() : 0.0);
+  const double a_max = std::max(cs.a_max, M == 2 ? ca.a.norm() : 0.0);
+  env.t0_s = t0_s;
+  env.dt_s = dt;
+  env.ref_m.resize(n);
+  env.e_m.resize(n);
+  env.lambda_m2.resize(n);
+  thread_local std::vector<double> mu0, mu1;  // mu_k = mu_k-1 Pi, as turn_track_trajectory_into
+  mu0.resize(n);
+  mu1.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0 && M == 2) {
+      const double m0 = mu[0] * Pi[0][0] + mu[1] * Pi[1][0];
+      const double m1 = mu[0] * Pi[0][1] + mu[1] * Pi[1][1];
+      mu[0] = m0, mu[1] = m1;
+    }
+    mu0[k] = mu[0];
+    mu1[k] = mu[1];
+  }
+  auto sample = [&](std::size_t k) {
+    const double tau = dt * double(k);
+    const CtSampleBound& b = ct[k];
+    Vec2 ref = b.ref_m;
+    double e = b.e_m;
+    double G = std::max(0.0, lambda_max2(b.c00, b.c01, b.c11)) + b.slack_m2;  // one mode
+    if (M == 2) {  // mixture (docs, fifth pass): D_j = ref_j - ref, s_e^2 = sum mu_j (e_j + e)^2
+      const CaSample c = ca_exact(ca, tf, tau, k);
+      const double w0 = mu0[k], w1 = mu1[k];
+      ref = w0 * c.ref + w1 * b.ref_m;
+      e = w1 * b.e_m;
+      const Vec2 D0 = c.ref - ref, D1 = b.ref_m - ref;
+      const double d00 = w0 * D0.x() * D0.x() + w1 * D1.x() * D1.x();
+      const double d01 = w0 * D0.x() * D0.y() + w1 * D1.x() * D1.y();
+      const double d11 = w0 * D0.y() * D0.y() + w1 * D1.y() * D1.y();
+      const double se = std::sqrt(w0 * e * e + w1 * (b.e_m + e) * (b.e_m + e));
+      const double lamD = std::max(0.0, lambda_max2(d00, d01, d11));
+      G = std::max(0.0, lambda_max2(w0 * c.c00 + w1 * b.c00 + d00, w0 * c.c01 + w1 * b.c01 + d01,
+                                    w0 * c.c11 + w1 * b.c11 + d11)) +
+          w1 * b.slack_m2 + 2.0 * se * std::sqrt(lamD) + se * se;
+    }
+    // round-off of the horizon's and these sums (docs, fifth pass): on the mean radius and on
+    // the standard deviation, relative to the magnitudes involved
+    const double scale = 1.0 + ref.norm() + e + std::sqrt(G) + tau * v_max + tau * tau * a_max +
+                         tau * tau * v_max * cs.w_max;
+    if (!(scale <= kMaxMagnitude) || !ref.allFinite()) return false;
+    const double sigma = std::sqrt(G) + kRelMargin * scale;
+    env.ref_m[k] = ref;
+    env.e_m[k] = e + kRelMargin * scale;
+    env.lambda_m2[k] = sigma * sigma * (1.0 + kRelMargin) + kRelMargin;
+    return true;
+  };
+  if (probing) {  // the last segment first (the largest uncertainty fails first)
+    if (!sample(n - 2) || !sample(n - 1)) return false;
     if (!(segment_bound(*probe->self, env, n - 1, probe->sigma_scale) > probe->beyond_m))
       return false;
   }
@@ -289,9 +414,16 @@ bool envelope_impl(const ImmState& st, const TrackManagerParams& p, double t0_s,
 
 bool imm_prediction_envelope(const ImmState& s, const TrackManagerParams& p, double t0_s,
                              double dt_s, std::size_t n, PredictionEnvelope& env,
-                             const EnvelopeProbe* probe) {
+                             const EnvelopeProbe* probe, EnvelopeMethod method) {
   try {
-    return envelope_impl(s, p, t0_s, dt_s, n, env, probe);
+    bool promising = false;  // the linear envelope first (cheap); the pairs' when it may pay
+    if (probe) {
+      return linear_envelope(s, p, t0_s, dt_s, n, env, probe, &promising) ||
+             (promising && pairs_envelope(s, p, t0_s, dt_s, n, env, probe));
+    }
+    return method == EnvelopeMethod::Linear
+               ? linear_envelope(s, p, t0_s, dt_s, n, env, nullptr, nullptr)
+               : pairs_envelope(s, p, t0_s, dt_s, n, env, nullptr);
   } catch (const std::exception&) {
     return false;  // e.g. P not positive definite: the prediction itself throws, no claim here
   }

@@ -51,9 +51,17 @@ struct EnvelopeProbe {
   double sigma_scale = 0.0;
   double beyond_m = 0.0;
 };
+/// Two envelopes (issue 10): Linear, the fourth pass's (the sigma points' linear parts and a
+/// rotation term; O(1) per sample) and Pairs, the fifth pass's (ct_reach.hpp: the sigma-point
+/// pairs about the centre's flow, the strongly turning pairs flown exactly; about 1.4x tighter
+/// in sigma, dearer). With a probe the linear one is tried first and the pairs' one only when
+/// the linear one fails but would clear at kPairsGate (0.6) of the sigma scale; without a
+/// probe, `method` picks one.
+enum class EnvelopeMethod { Linear, Pairs };
 bool imm_prediction_envelope(const ImmState& s, const TrackManagerParams& p, double t0_s,
                              double dt_s, std::size_t n, PredictionEnvelope& env,
-                             const EnvelopeProbe* probe = nullptr);
+                             const EnvelopeProbe* probe = nullptr,
+                             EnvelopeMethod method = EnvelopeMethod::Pairs);
 
 /// Lower bound on closest_approach(self, other, sigma_scale).d_min_m for every trajectory
 /// `other` inside env (same t0_s and dt_s; 0 = no claim), over min(self.size(), env.size())
