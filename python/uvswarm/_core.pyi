@@ -2029,9 +2029,9 @@ def envelope_closest_approach_lower_bound(self_traj: PredictedTrajectory, ref_m:
     """
     Lower bound on the closest approach of self_traj and any trajectory in the envelope.
     """
-def imm_prediction_envelope(xs: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]], Ps: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 7]"]], mu: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], params: TrackManagerParams, t0_s: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex) -> typing.Any:
+def imm_prediction_envelope(xs: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]], Ps: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 7]"]], mu: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], params: TrackManagerParams, t0_s: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex, method: str = 'pairs') -> typing.Any:
     """
-    Envelope (ref_m, e_m, lambda_m2) of turn_track_trajectory's first n samples, or None (no claim); imm_reach.hpp.
+    Envelope (ref_m, e_m, lambda_m2) of turn_track_trajectory's first n samples, or None (no claim); method 'pairs' (fifth pass, ct_reach.hpp) or 'linear' (fourth pass); imm_reach.hpp.
     """
 def turn_track_trajectory(xs: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 1]"]], Ps: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[7, 7]"]], mu: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], params: TrackManagerParams, t0_s: typing.SupportsFloat | typing.SupportsIndex, horizon_s: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> PredictedTrajectory:
     """

@@ -4,6 +4,10 @@
 /// prediction, computed without that prediction (issue 10, docs/algorithm.md "Performance,
 /// fourth pass").
 ///
+/// Two envelopes: the fourth pass's "linear" one described here, and the fifth pass's "pairs"
+/// one (ct_reach.hpp for its CT mode; the CA mode's exact 2x2 covariance and the mixture's
+/// spread kept as matrices), about 1.4x tighter in sigma; see EnvelopeMethod below.
+///
 /// The horizon of turn_track_trajectory (imm_tracker.hpp) carries the CT mode's 15 sigma points
 /// through 30 coordinated-turn flows with their sines, cosines and divisions per track and step.
 /// This bound needs the sigma points once and O(1) arithmetic per sample. Per mode j and sample
