@@ -166,6 +166,19 @@ def test_thinning_changes_nothing_bitwise(predictor, planner, extra):
     assert skipped > 0
 
 
+def test_thinning_is_thread_count_independent():
+    """The envelopes' per-thread scratch (ct_reach.cpp, imm_reach.cpp): 1 and 2 threads give the
+    same arrays bit for bit with the thinning on, and the same number of skipped horizons."""
+    sc = dataclasses.replace(generators.random_field(40, seed=3, area_per_drone_m2=300.0),
+                             t_max_s=2.0)
+    a = run(sc, "uavf", True, predictor="intent", threads=1)
+    b = run(sc, "uavf", True, predictor="intent", threads=2)
+    for name in FIELDS:
+        if name in a:
+            np.testing.assert_array_equal(np.asarray(a[name]), np.asarray(b[name]), err_msg=name)
+    assert a["counters"]["horizons_skipped"] == b["counters"]["horizons_skipped"] > 0
+
+
 def test_no_thinning_while_errors_or_predictions_are_recorded():
     sc = dataclasses.replace(generators.random_field(30, seed=2), t_max_s=2.0)
     with_errors = core.run_simulation(scenario_config(sc, "uavf", 5, record_prediction_errors=True))
