@@ -195,6 +195,31 @@ void add_taylor_pair(const Vec7& d, const Pair& q, double w2, double v0n, double
   f.PT += w2 * d * d.transpose();
 }
 
+/// The exactly flown pairs at one sample: sum (o o^T + e e^T) (entries X00, X01, X11), sum e_j
+/// and the velocities' even parts sum ((v_j+ + v_j-)/2 - v_c) (ct_reach.hpp; times 2w by the
+/// caller).
+struct ExactSums {
+  double X00 = 0.0, X01 = 0.0, X11 = 0.0;
+  Cx eX, evX;
+};
+ExactSums exact_pair_sums(const Pair* ex, const TurnFlow* plus, const TurnFlow* minus, int n_ex,
+                          const TurnFlow& centre, Cx v0, Cx a0, double Bk, Cx vc) {
+  ExactSums r;
+  for (int j = 0; j < n_ex; ++j) {
+    const Pair& q = ex[j];
+    const Cx Ms = 0.5 * (plus[j].M + minus[j].M), Md = 0.5 * (plus[j].M - minus[j].M);
+    const Cx Ns = 0.5 * (plus[j].N + minus[j].N), Nd = 0.5 * (plus[j].N - minus[j].N);
+    const Cx o = q.dp + Md * v0 + Ms * q.dv + Nd * a0 + Ns * q.da;
+    const Cx e = (Ms - centre.M) * v0 + Md * q.dv + (Ns - centre.N) * a0 + Nd * q.da;
+    r.X00 += o.x * o.x + e.x * e.x, r.X01 += o.x * o.y + e.x * e.y, r.X11 += o.y * o.y + e.y * e.y;
+    r.eX = r.eX + e;
+    const Cx vp = plus[j].E * (v0 + q.dv + Bk * (a0 + q.da));  // v_i(t) = E_i (v_i + B a_i)
+    const Cx vm = minus[j].E * (v0 - q.dv + Bk * (a0 - q.da));
+    r.evX = r.evX + (0.5 * (vp + vm) - vc);
+  }
+  return r;
+}
+
 }  // namespace
 
 bool ct_mode_bounds(const Vec7& x, const Mat7& P, double q_jerk, double q_omega, double f_a,
@@ -263,20 +288,9 @@ bool ct_mode_bounds(const Vec7& x, const Mat7& P, double q_jerk, double q_omega,
     const double u0n = absc(v0 + Bk * a0);
     const Cx vc = centre.E * (v0 + Bk * a0);  // the centre's velocity
     const double ev = Ak * Ak * (tf.k[0] * u0n + tf.k[1] + Bk * tf.k[2]) + Ak * (tf.k[3] + Bk * tf.k[4]);
-    double X00 = 0, X01 = 0, X11 = 0;  // the exact pairs' 2w sum (o o^T + e e^T) / 2w
-    Cx eX, evX;
-    for (int j = 0; j < n_ex; ++j) {
-      const Pair& q = ex[j];
-      const Cx Ms = 0.5 * (plus[j].M + minus[j].M), Md = 0.5 * (plus[j].M - minus[j].M);
-      const Cx Ns = 0.5 * (plus[j].N + minus[j].N), Nd = 0.5 * (plus[j].N - minus[j].N);
-      const Cx o = q.dp + Md * v0 + Ms * q.dv + Nd * a0 + Ns * q.da;
-      const Cx e = (Ms - centre.M) * v0 + Md * q.dv + (Ns - centre.N) * a0 + Nd * q.da;
-      X00 += o.x * o.x + e.x * e.x, X01 += o.x * o.y + e.x * e.y, X11 += o.y * o.y + e.y * e.y;
-      eX = eX + e;
-      const Cx vp = plus[j].E * (v0 + q.dv + Bk * (a0 + q.da));  // v_i(t) = E_i (v_i + B a_i)
-      const Cx vm = minus[j].E * (v0 - q.dv + Bk * (a0 - q.da));
-      evX = evX + (0.5 * (vp + vm) - vc);
-    }
+    const ExactSums xs = exact_pair_sums(ex, plus, minus, n_ex, centre, v0, a0, Bk, vc);
+    const double X00 = xs.X00, X01 = xs.X01, X11 = xs.X11;
+    const Cx eX = xs.eX, evX = xs.evX;
     const Cx ref = p0 + centre.M * v0 + centre.N * a0 + w2 * eX;  // the centre's flow + ...
     const double H = w2 * absc(eX) + eT;
     const double lamL = std::max(0.0, lambda_max2(CL(0, 0), 0.5 * (CL(0, 1) + CL(1, 0)), CL(1, 1)));
