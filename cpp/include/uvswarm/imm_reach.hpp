@@ -4,6 +4,10 @@
 /// prediction, computed without that prediction (issue 10, docs/algorithm.md "Performance,
 /// fourth pass").
 ///
+/// Two envelopes: the fourth pass's "linear" one described here, and the fifth pass's "pairs"
+/// one (ct_reach.hpp for its CT mode; the CA mode's exact 2x2 covariance and the mixture's
+/// spread kept as matrices), about 1.4x tighter in sigma; see EnvelopeMethod below.
+///
 /// The horizon of turn_track_trajectory (imm_tracker.hpp) carries the CT mode's 15 sigma points
 /// through 30 coordinated-turn flows with their sines, cosines and divisions per track and step.
 /// This bound needs the sigma points once and O(1) arithmetic per sample. Per mode j and sample
@@ -51,9 +55,17 @@ struct EnvelopeProbe {
   double sigma_scale = 0.0;
   double beyond_m = 0.0;
 };
+/// Two envelopes (issue 10): Linear, the fourth pass's (the sigma points' linear parts and a
+/// rotation term; O(1) per sample) and Pairs, the fifth pass's (ct_reach.hpp: the sigma-point
+/// pairs about the centre's flow, the strongly turning pairs flown exactly; about 1.4x tighter
+/// in sigma, dearer). With a probe the linear one is tried first and the pairs' one only when
+/// the linear one fails but would clear at kPairsGate (0.6) of the sigma scale; without a
+/// probe, `method` picks one.
+enum class EnvelopeMethod { Linear, Pairs };
 bool imm_prediction_envelope(const ImmState& s, const TrackManagerParams& p, double t0_s,
                              double dt_s, std::size_t n, PredictionEnvelope& env,
-                             const EnvelopeProbe* probe = nullptr);
+                             const EnvelopeProbe* probe = nullptr,
+                             EnvelopeMethod method = EnvelopeMethod::Pairs);
 
 /// Lower bound on closest_approach(self, other, sigma_scale).d_min_m for every trajectory
 /// `other` inside env (same t0_s and dt_s; 0 = no claim), over min(self.size(), env.size())
