@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "uvswarm/imm_state.hpp"
 #include "uvswarm/types.hpp"
 
 namespace uvswarm {
