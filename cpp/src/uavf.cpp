@@ -325,7 +325,10 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   // Emergency: replan from scratch (no smoothness towards the previous direction).
   const double prev_dir = sc.emergency ? in.self.heading_rad : mem.prev_direction_rad;
   GoalRef g =
-      goal_ref(P, in, recovering ? -P.live.recovery_turn_rad : -flow.rotation_rad, v_cruise);
+      goal_ref(P, in,
+               recovering ? -P.live.recovery_turn_rad
+                          : -flow_rotation(P.flow, in, flow, mem.roundabout),  // §5.20, §5.23
+               v_cruise);
   g.smooth = smooth_ref(mem.smooth, in.self, in.t_s, in.dt_s);
   g.smooth.off = sc.emergency;
   std::vector<Scored> sc_c;

@@ -105,6 +105,13 @@ const std::vector<Spec>& uavf_specs() {
                  "flow rule: largest right rotation of the goal bearing [rad]"),
       UAVF_PARAM("flow_free_cruise_mps", flow.free_cruise_mps, 0, 100, false,
                  "flow rule: cruise speed while no track conflicts with the goal line; 0 = off"),
+      UAVF_PARAM("flow_centre_min", flow.centre_min, 0, 1000, false,
+                 "flow rule: rotate only when this many conflicts share one centre; 0 = off "
+                 "(docs 5.23)"),
+      UAVF_PARAM("flow_centre_window_m", flow.centre_window_m, 1e-3, 1e4, false,
+                 "flow rule: length of the common-centre window along the goal line [m]"),
+      UAVF_PARAM("flow_hold_max_s", flow.hold_max_s, 1e-3, 1e3, false,
+                 "flow rule: longest stay in a roundabout, pause before the next [s]"),
       UAVF_PARAM("commit", commit.mode, 0, 2, true,
                  "plan commitment: 0 off, 1 while a neighbour threatens, 2 always (docs 5.9)"),
       UAVF_PARAM("commit_margin", commit.margin, 0, 100, false,

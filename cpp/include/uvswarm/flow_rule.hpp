@@ -20,6 +20,7 @@
 /// around the conflict point on its right — faded by w_j = min(1, 2(1 − m/m_c)) so the
 /// reference moves continuously as a conflict appears or clears. The rotation is
 /// min(max_rad, max_j phi_j) >= 0 (to the right).
+#include "uvswarm/flow_gate.hpp"
 #include "uvswarm/planner.hpp"
 
 namespace uvswarm {
@@ -41,6 +42,15 @@ struct FlowParams {
                                   ///< neighbour conflicts with the goal line within the
                                   ///< look-ahead (capped by v_max; 0 = off: v_cruise), [0, 100];
                                   ///< off by default (measured slower in swaps, docs §5.20)
+  /// flow_centre_min: the roundabout gate (docs §5.23). 0 = off (every crossing conflict
+  /// rotates, the rule of §5.20 bit for bit); n > 0: only conflicts whose conflict points lie
+  /// within centre_window_m of each other along the goal line count (the densest such window),
+  /// and the rotation is scaled by clamp(S − (n − 1), 0, 1), S = the window's summed fades:
+  /// a roundabout needs n conflicts sharing one centre, [0, 1000]
+  double centre_min = 0.0;
+  double centre_window_m = 16.0;  ///< flow_centre_window_m: length of that window [m], (0, 1e4]
+  double hold_max_s = 20.0;  ///< flow_hold_max_s: longest stay in one roundabout, and the
+                             ///< pause before joining another [s], (0, 1e3]
   void validate() const;
 };
 
@@ -49,6 +59,10 @@ struct FlowDecision {
   double rotation_rad = 0.0;  ///< right rotation of the goal bearing, >= 0
   int n_cross = 0;            ///< cooperative crossing / opposing conflicts (the rotation's)
   int n_any = -1;             ///< straight-line conflicts with any track (-1: not evaluated)
+  int n_centre = 0;           ///< conflicts in the densest window (the gate's; 0 = gate off)
+  double gate = 1.0;          ///< the gate's factor in [0, 1] (1 when the gate is off)
+  Vec2 centre_m{0.0, 0.0};    ///< the detected common centre (gate > 0 only)
+  double rho_m = 0.0;         ///< its roundabout radius (gate > 0 only)
 };
 
 /// The flow rule for this decision (see the file comment): the right rotation [rad] (>= 0) of
@@ -58,6 +72,13 @@ struct FlowDecision {
 /// unauthenticated track can only withhold the free-flow speed, never grant it).
 FlowDecision flow_decision(const FlowParams& p, const PlanInput& in, double v_nom_mps,
                            double coop_age_s);
+
+/// The rotation to apply: d.rotation_rad with the gate off (centre_min = 0, §5.20); with it
+/// (§5.23) the roundabout memory m is joined when the gate is fully open (gate = 1) and no
+/// roundabout was left within hold_max_s, and the rotation is roundabout_rotation() about its
+/// centre until the drone leaves it (the goal line clears the disc) or hold_max_s has passed.
+double flow_rotation(const FlowParams& p, const PlanInput& in, const FlowDecision& d,
+                     RoundaboutMemory& m);
 
 /// Cruise speed of the decision: free_cruise_mps when enabled and the decision found no
 /// conflict with any track (n_any == 0) and the drone is not recovering, else v_cruise_mps.

@@ -19,6 +19,7 @@
 #include "uvswarm/commitment.hpp"
 #include "uvswarm/emergency_onset.hpp"
 #include "uvswarm/fence.hpp"
+#include "uvswarm/flow_gate.hpp"
 #include "uvswarm/kinematics.hpp"
 #include "uvswarm/smoothing.hpp"
 #include "uvswarm/liveness.hpp"
@@ -102,6 +103,7 @@ struct PlannerMemory {
   CommittedPrimitive commit;             ///< UAVF: the primitive flown and announced (commitment.hpp)
   SmoothMemory smooth;                   ///< UAVF: previous command (smoothing.hpp, §5.10)
   EmergencyMemory emergency;             ///< UAVF: Emergency neighbours (emergency_onset.hpp)
+  RoundaboutMemory roundabout;           ///< UAVF: the roundabout joined (flow_gate.hpp, §5.23)
 };
 
 /// A named parameter with its documented allowed range (inclusive).
