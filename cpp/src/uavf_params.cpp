@@ -43,6 +43,10 @@ const std::vector<Spec>& uavf_specs() {
                  "speed near the goal <= this x radius of the arc onto it; 0 = off (docs 5.17)"),
       UAVF_PARAM("emergency_onset", emergency_onset, 0, 1, true,
                  "1: Emergency replanning only when a neighbour becomes Emergency (docs 5.18)"),
+      UAVF_PARAM("w_clearance", w_clearance, 0, 1e3, false,
+                 "weight of the soft clearance term (docs 5.22)"),
+      UAVF_PARAM("clearance_m", clearance_m, 1e-3, 100, false,
+                 "clearance scale D of that term [m] (docs 5.22)"),
       UAVF_PARAM("sigma_scale", sigma_scale, 0, 10, false, "k in k-sigma inflation"),
       UAVF_PARAM("emergency_ttc_s", emergency_ttc_s, 0, 30, false,
                  "EmergencyStop below this time to contact [s]"),
@@ -68,6 +72,12 @@ const std::vector<Spec>& uavf_specs() {
                  "a UV-only track inside that range for less than this is not hard yet [s]"),
       UAVF_PARAM("tube_reach_cap", brake.tube_reach_cap, 0, 1, true,
                  "1: braking tubes capped by a braking drone's reach from its sigma disc (docs 5.18)"),
+      UAVF_PARAM("noncoop_estimate_sigma", brake.noncoop_estimate_sigma, 0, 1, true,
+                 "1: close UV-only tracks hard-checked at the estimate's k(sigma_p + sigma_v t), "
+                 "at most the prediction's (docs 5.22)"),
+      UAVF_PARAM("noncoop_defer_s", brake.noncoop_defer_s, 0, 60, false,
+                 "a close UV-only track met this late or later is soft while an escape stays "
+                 "free [s], 0 = always hard (docs 5.22)"),
       UAVF_PARAM("noncoop_horizon_s", brake.noncoop_horizon_s, 0, 60, false,
                  "look-ahead of that hard check, own roll-out continued straight [s]"),
       UAVF_PARAM("w_ttc", live.w_ttc, 0, 1e3, false, "weight of the time-to-contact term"),
@@ -180,6 +190,8 @@ void UavfParams::validate() const {
   check_range("arrival_omega_radps", arrival_omega_radps, 0.0, 100.0);
   UVSWARM_CHECK(emergency_onset == 0 || emergency_onset == 1,
                 "emergency_onset = " << emergency_onset << " (allowed: 0 or 1)");
+  check_range("w_clearance", w_clearance, 0.0, 1e3);
+  check_range("clearance_m", clearance_m, 1e-3, 100.0);
   check_range("sigma_scale", sigma_scale, 0.0, 10.0);
   check_range("emergency_ttc_s", emergency_ttc_s, 0.0, 30.0);
   check_range("deviation_growth_mps", deviation_growth_mps, 0.0, 10.0);
