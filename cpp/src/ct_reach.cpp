@@ -220,6 +220,65 @@ ExactSums exact_pair_sums(const Pair* ex, const TurnFlow* plus, const TurnFlow* 
   return r;
 }
 
+/// Per-track constants of ct_mode_bounds' samples: the centre's p, v, a, the pair weight 2w,
+/// the h h^T coefficient, the sigma points' velocity moments and the noise intensities.
+struct TrackConsts {
+  Cx p0, v0, a0;
+  double w2 = 0.0, c_h = 0.0, Svv = 0.0, Sva = 0.0, Saa = 0.0, q_jerk = 0.0, q_omega = 0.0;
+};
+
+/// Sample k's process noise (k > 0): q_jerk t5 I + q_omega t5 (J vbar)(J vbar)^T, vbar the mean
+/// velocity, added to the bound's matrix and slack.
+void add_sample_noise(const TrackConsts& tc, const CtTime& tm, std::size_t k, Cx vc, Cx evX,
+                      double ev, CtSampleBound& b) {
+  const double Bk = tm.B[k];
+  const double q = tc.q_omega * tm.t5[k];
+  const double v_rms = std::sqrt(std::max(0.0, tc.Svv + 2.0 * Bk * tc.Sva + Bk * Bk * tc.Saa));
+  const Cx vk = vc + tc.w2 * evX;  // |vbar - vk| <= dv (the Taylor pairs' even parts)
+  const double dv = ev, vkn = absc(vk);
+  b.c00 += tc.q_jerk * tm.t5[k], b.c11 += tc.q_jerk * tm.t5[k];
+  if (vkn + dv < v_rms) {  // (u . J vbar)^2 <= (u . J vk)^2 + 2 dv |vk| + dv^2
+    b.c00 += q * vk.y * vk.y, b.c01 -= q * vk.x * vk.y, b.c11 += q * vk.x * vk.x;
+    b.slack_m2 += q * (2.0 * dv * vkn + dv * dv);
+  } else {  // |vbar| <= sum Wm |v_i| <= v_rms
+    b.slack_m2 += q * v_rms * v_rms;
+  }
+}
+
+/// Sample k's bound from the centre's flow (with its omega-derivatives), the Taylor pairs'
+/// forms and the exactly flown pairs' sums; J is the caller's dF/dx buffer (fixed entries set).
+/// False when a value is not finite (no claim).
+bool sample_bound(const TrackConsts& tc, const CtTime& tm, std::size_t k, const TurnFlow& centre,
+                  const TaylorForms& tf, const ExactSums& xs, Eigen::Matrix<double, 2, kN>& J,
+                  CtSampleBound& b) {
+  const Cx v0 = tc.v0, a0 = tc.a0;
+  const double w2 = tc.w2;
+  const Cx D = centre.Mw * v0 + centre.Nw * a0;  // dF/domega at x0
+  J(0, 2) = J(1, 3) = centre.M.x, J(0, 3) = -centre.M.y, J(1, 2) = centre.M.y;
+  J(0, 4) = J(1, 5) = centre.N.x, J(0, 5) = -centre.N.y, J(1, 4) = centre.N.y;
+  J(0, 6) = D.x, J(1, 6) = D.y;
+  const Mat2 CL = J * tf.PT * J.transpose();  // the Taylor pairs' linear part
+  const Eigen::Vector4d xt(tm.I3[k], tm.I3B[k], tm.I2[k], tm.I2B[k]);
+  const Eigen::Vector4d ye(tm.I2[k], tm.I2B[k], tm.I1[k], tm.I1B[k]);
+  const double sT = std::sqrt(std::max(0.0, xt.dot(tf.Qt * xt)));
+  const double eT = tf.h.dot(ye), eT2 = std::max(0.0, ye.dot(tf.Qe * ye));
+  const double Ak = tm.A[k], Bk = tm.B[k];
+  const double u0n = absc(v0 + Bk * a0);
+  const Cx vc = centre.E * (v0 + Bk * a0);  // the centre's velocity
+  const double ev = Ak * Ak * (tf.k[0] * u0n + tf.k[1] + Bk * tf.k[2]) + Ak * (tf.k[3] + Bk * tf.k[4]);
+  const Cx ref = tc.p0 + centre.M * v0 + centre.N * a0 + w2 * xs.eX;  // the centre's flow + ...
+  const double H = w2 * absc(xs.eX) + eT;
+  const double lamL = std::max(0.0, lambda_max2(CL(0, 0), 0.5 * (CL(0, 1) + CL(1, 0)), CL(1, 1)));
+  b.c00 = CL(0, 0) + w2 * xs.X00, b.c01 = 0.5 * (CL(0, 1) + CL(1, 0)) + w2 * xs.X01;
+  b.c11 = CL(1, 1) + w2 * xs.X11;
+  b.slack_m2 = 2.0 * sT * std::sqrt(lamL) + sT * sT + eT2 + tc.c_h * H * H;
+  if (k > 0) add_sample_noise(tc, tm, k, vc, xs.evX, ev, b);
+  b.ref_m = Vec2(ref.x, ref.y);
+  b.e_m = eT;
+  return std::isfinite(b.c00 + b.c01 + b.c11 + b.slack_m2) && std::isfinite(eT) &&
+         b.ref_m.allFinite();
+}
+
 }  // namespace
 
 bool ct_mode_bounds(const Vec7& x, const Mat7& P, double q_jerk, double q_omega, double f_a,
@@ -232,14 +291,15 @@ bool ct_mode_bounds(const Vec7& x, const Mat7& P, double q_jerk, double q_omega,
   const double w2 = 2.0 * w;
   const CtTime& tm = ct_time(dt_s, f_a, f_w, n);
   const double A_end = tm.A[n - 1] + tm.phi[n - 1] * dt_s;
-  const Cx p0{x(0), x(1)}, v0{x(2), x(3)}, a0{x(4), x(5)};
-  const double v0n = absc(v0), a0n = absc(a0);
-  double Svv = 0.0, Sva = 0.0, Saa = 0.0;  // sum Wm |v_i|^2, v_i . a_i, |a_i|^2
+  TrackConsts tc;
+  tc.p0 = {x(0), x(1)}, tc.v0 = {x(2), x(3)}, tc.a0 = {x(4), x(5)};
+  tc.w2 = w2, tc.c_h = c_h, tc.q_jerk = q_jerk, tc.q_omega = q_omega;
+  const double v0n = absc(tc.v0), a0n = absc(tc.a0);
   scale = CtReachScale{};
-  for (int i = 0; i < 2 * kN + 1; ++i) {
+  for (int i = 0; i < 2 * kN + 1; ++i) {  // sum Wm |v_i|^2, v_i . a_i, |a_i|^2
     const double wm = ukf.Wm()(i);
     const Vec2 v(S(2, i), S(3, i)), a(S(4, i), S(5, i));
-    Svv += wm * v.squaredNorm(), Sva += wm * v.dot(a), Saa += wm * a.squaredNorm();
+    tc.Svv += wm * v.squaredNorm(), tc.Sva += wm * v.dot(a), tc.Saa += wm * a.squaredNorm();
     scale.v_max = std::max(scale.v_max, v.norm());
     scale.a_max = std::max(scale.a_max, a.norm());
     scale.w_max = std::max(scale.w_max, std::abs(S(6, i)));
@@ -275,47 +335,9 @@ bool ct_mode_bounds(const Vec7& x, const Mat7& P, double q_jerk, double q_omega,
         minus[j].step(tm, k - 1, dt_s, false, &Em);
       }
     }
-    const Cx D = centre.Mw * v0 + centre.Nw * a0;  // dF/domega at x0
-    J(0, 2) = J(1, 3) = centre.M.x, J(0, 3) = -centre.M.y, J(1, 2) = centre.M.y;
-    J(0, 4) = J(1, 5) = centre.N.x, J(0, 5) = -centre.N.y, J(1, 4) = centre.N.y;
-    J(0, 6) = D.x, J(1, 6) = D.y;
-    const Mat2 CL = J * tf.PT * J.transpose();  // the Taylor pairs' linear part
-    const Eigen::Vector4d xt(tm.I3[k], tm.I3B[k], tm.I2[k], tm.I2B[k]);
-    const Eigen::Vector4d ye(tm.I2[k], tm.I2B[k], tm.I1[k], tm.I1B[k]);
-    const double sT = std::sqrt(std::max(0.0, xt.dot(tf.Qt * xt)));
-    const double eT = tf.h.dot(ye), eT2 = std::max(0.0, ye.dot(tf.Qe * ye));
-    const double Ak = tm.A[k], Bk = tm.B[k];
-    const double u0n = absc(v0 + Bk * a0);
-    const Cx vc = centre.E * (v0 + Bk * a0);  // the centre's velocity
-    const double ev = Ak * Ak * (tf.k[0] * u0n + tf.k[1] + Bk * tf.k[2]) + Ak * (tf.k[3] + Bk * tf.k[4]);
-    const ExactSums xs = exact_pair_sums(ex, plus, minus, n_ex, centre, v0, a0, Bk, vc);
-    const double X00 = xs.X00, X01 = xs.X01, X11 = xs.X11;
-    const Cx eX = xs.eX, evX = xs.evX;
-    const Cx ref = p0 + centre.M * v0 + centre.N * a0 + w2 * eX;  // the centre's flow + ...
-    const double H = w2 * absc(eX) + eT;
-    const double lamL = std::max(0.0, lambda_max2(CL(0, 0), 0.5 * (CL(0, 1) + CL(1, 0)), CL(1, 1)));
-    double c00 = CL(0, 0) + w2 * X00, c01 = 0.5 * (CL(0, 1) + CL(1, 0)) + w2 * X01;
-    double c11 = CL(1, 1) + w2 * X11;
-    double slack = 2.0 * sT * std::sqrt(lamL) + sT * sT + eT2 + c_h * H * H;
-    if (k > 0) {  // noise q_jerk t5 I + q_omega t5 (J vbar)(J vbar)^T, vbar the mean velocity
-      const double q = q_omega * tm.t5[k];
-      const double v_rms = std::sqrt(std::max(0.0, Svv + 2.0 * Bk * Sva + Bk * Bk * Saa));
-      const Cx vk = vc + w2 * evX;  // |vbar - vk| <= dv (the Taylor pairs' even parts)
-      const double dv = ev, vkn = absc(vk);
-      c00 += q_jerk * tm.t5[k], c11 += q_jerk * tm.t5[k];
-      if (vkn + dv < v_rms) {  // (u . J vbar)^2 <= (u . J vk)^2 + 2 dv |vk| + dv^2
-        c00 += q * vk.y * vk.y, c01 -= q * vk.x * vk.y, c11 += q * vk.x * vk.x;
-        slack += q * (2.0 * dv * vkn + dv * dv);
-      } else {  // |vbar| <= sum Wm |v_i| <= v_rms
-        slack += q * v_rms * v_rms;
-      }
-    }
-    CtSampleBound& b = out[k];
-    b.ref_m = Vec2(ref.x, ref.y);
-    b.e_m = eT;
-    b.c00 = c00, b.c01 = c01, b.c11 = c11, b.slack_m2 = slack;
-    if (!(std::isfinite(c00 + c01 + c11 + slack) && std::isfinite(eT) && b.ref_m.allFinite()))
-      return false;
+    const ExactSums xs = exact_pair_sums(ex, plus, minus, n_ex, centre, tc.v0, tc.a0, tm.B[k],
+                                         centre.E * (tc.v0 + tm.B[k] * tc.a0));
+    if (!sample_bound(tc, tm, k, centre, tf, xs, J, out[k])) return false;
   }
   return true;
 }
