@@ -232,6 +232,36 @@ double segment_bound(const PredictedTrajectory& self, const PredictionEnvelope& 
   return d - kRelMargin * scale;
 }
 
+/// Sets the envelope's time base and sizes, and the horizon's mode weights mu_k = mu_k-1 Pi(dt)
+/// (k = 0..n-1, mode_transition of imm.hpp for two modes; as turn_track_trajectory_into) into
+/// mu0 / mu1 (one mode: mu0 = mu[0], mu1 = 0 throughout).
+void start_envelope(const double mu_in[2], std::size_t M, const TrackManagerParams& p,
+                    double t0_s, double dt, std::size_t n, PredictionEnvelope& env,
+                    std::vector<double>& mu0, std::vector<double>& mu1) {
+  double Pi[2][2] = {{1.0, 0.0}, {0.0, 1.0}};
+  if (M == 2) {
+    const double s0 = std::exp(-dt / p.sojourn_ca_s), s1 = std::exp(-dt / p.sojourn_ct_s);
+    Pi[0][0] = s0, Pi[0][1] = 1.0 - s0, Pi[1][0] = 1.0 - s1, Pi[1][1] = s1;
+  }
+  env.t0_s = t0_s;
+  env.dt_s = dt;
+  env.ref_m.resize(n);
+  env.e_m.resize(n);
+  env.lambda_m2.resize(n);
+  mu0.resize(n);
+  mu1.resize(n);
+  double mu[2] = {mu_in[0], mu_in[1]};
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0 && M == 2) {
+      const double m0 = mu[0] * Pi[0][0] + mu[1] * Pi[1][0];
+      const double m1 = mu[0] * Pi[0][1] + mu[1] * Pi[1][1];
+      mu[0] = m0, mu[1] = m1;
+    }
+    mu0[k] = mu[0];
+    mu1[k] = mu[1];
+  }
+}
+
 bool linear_envelope(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
                      std::size_t n, PredictionEnvelope& env, const EnvelopeProbe* probe,
                      bool* promising) {
@@ -247,11 +277,6 @@ bool linear_envelope(const ImmState& st, const TrackManagerParams& p, double t0_
   if (M == 2) ca = ca_terms(st.x[0], st.P[0], p.q_jerk);
   if (!ct_terms(st.x[M - 1], st.P[M - 1], p.ct_q_jerk, p.q_omega, ct)) return false;
   if (M == 2 && !(ca.p.allFinite() && ca.v.allFinite() && ca.a.allFinite())) return false;
-  double Pi[2][2] = {{1.0, 0.0}, {0.0, 1.0}};  // mode_transition (imm.hpp) for two modes
-  if (M == 2) {
-    const double s0 = std::exp(-dt / p.sojourn_ca_s), s1 = std::exp(-dt / p.sojourn_ct_s);
-    Pi[0][0] = s0, Pi[0][1] = 1.0 - s0, Pi[1][0] = 1.0 - s1, Pi[1][1] = s1;
-  }
   const double tau_a = p.horizon_tau_acc_s > 0.0 ? p.horizon_tau_acc_s : HUGE_VAL;
   const TimeFns& tf = time_fns(dt, tau_a, decay(dt, p.horizon_tau_acc_s),
                                decay(dt, p.horizon_tau_omega_s), n);
@@ -259,23 +284,8 @@ bool linear_envelope(const ImmState& st, const TrackManagerParams& p, double t0_
                        std::sqrt(ct.Mvv.trace());
   const double a_max = std::max(ct.A_bar.norm() + ct.g_a, M == 2 ? ca.a.norm() : 0.0) +
                        std::sqrt(ct.Maa.trace());
-  env.t0_s = t0_s;
-  env.dt_s = dt;
-  env.ref_m.resize(n);
-  env.e_m.resize(n);
-  env.lambda_m2.resize(n);
-  thread_local std::vector<double> mu0, mu1;  // mu_k = mu_k-1 Pi, as turn_track_trajectory_into
-  mu0.resize(n);
-  mu1.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0 && M == 2) {
-      const double m0 = mu[0] * Pi[0][0] + mu[1] * Pi[1][0];
-      const double m1 = mu[0] * Pi[0][1] + mu[1] * Pi[1][1];
-      mu[0] = m0, mu[1] = m1;
-    }
-    mu0[k] = mu[0];
-    mu1[k] = mu[1];
-  }
+  thread_local std::vector<double> mu0, mu1;
+  start_envelope(mu, M, p, t0_s, dt, n, env, mu0, mu1);
   auto sample = [&](std::size_t k) {
     const double tau = dt * double(k);
     const double w[2] = {mu0[k], mu1[k]};
@@ -341,33 +351,13 @@ bool pairs_envelope(const ImmState& st, const TrackManagerParams& p, double t0_s
                       decay(dt, p.horizon_tau_acc_s), decay(dt, p.horizon_tau_omega_s), dt, n,
                       kCtExactPairRotation, ct, cs))
     return false;
-  double Pi[2][2] = {{1.0, 0.0}, {0.0, 1.0}};  // mode_transition (imm.hpp) for two modes
-  if (M == 2) {
-    const double s0 = std::exp(-dt / p.sojourn_ca_s), s1 = std::exp(-dt / p.sojourn_ct_s);
-    Pi[0][0] = s0, Pi[0][1] = 1.0 - s0, Pi[1][0] = 1.0 - s1, Pi[1][1] = s1;
-  }
   const double tau_a = p.horizon_tau_acc_s > 0.0 ? p.horizon_tau_acc_s : HUGE_VAL;
   const TimeFns& tf = time_fns(dt, tau_a, decay(dt, p.horizon_tau_acc_s),
                                decay(dt, p.horizon_tau_omega_s), n);
   const double v_max = std::max(cs.v_max, M == 2 ? ca.v.norm() : 0.0);
   const double a_max = std::max(cs.a_max, M == 2 ? ca.a.norm() : 0.0);
-  env.t0_s = t0_s;
-  env.dt_s = dt;
-  env.ref_m.resize(n);
-  env.e_m.resize(n);
-  env.lambda_m2.resize(n);
-  thread_local std::vector<double> mu0, mu1;  // mu_k = mu_k-1 Pi, as turn_track_trajectory_into
-  mu0.resize(n);
-  mu1.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0 && M == 2) {
-      const double m0 = mu[0] * Pi[0][0] + mu[1] * Pi[1][0];
-      const double m1 = mu[0] * Pi[0][1] + mu[1] * Pi[1][1];
-      mu[0] = m0, mu[1] = m1;
-    }
-    mu0[k] = mu[0];
-    mu1[k] = mu[1];
-  }
+  thread_local std::vector<double> mu0, mu1;
+  start_envelope(mu, M, p, t0_s, dt, n, env, mu0, mu1);
   auto sample = [&](std::size_t k) {
     const double tau = dt * double(k);
     const CtSampleBound& b = ct[k];
