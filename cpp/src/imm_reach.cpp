@@ -262,16 +262,26 @@ void start_envelope(const double mu_in[2], std::size_t M, const TrackManagerPara
   }
 }
 
-bool linear_envelope(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
-                     std::size_t n, PredictionEnvelope& env, const EnvelopeProbe* probe,
-                     bool* promising) {
+/// The envelopes' inputs: a horizon (n > 0, finite t0, dt > 0) of an IMM (M = 2: CA + CT) or CT
+/// (M = 1) track with M modes and finite non-negative weights mu (mu[1] = 0 for one mode).
+/// False (no claim) otherwise.
+bool envelope_inputs(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
+                     std::size_t n, std::size_t& M, double mu[2]) {
   if (n == 0 || p.model == TrackModel::CA || !(dt > 0.0) || !std::isfinite(dt) ||
       !std::isfinite(t0_s))
     return false;
-  const std::size_t M = p.model == TrackModel::CT ? 1 : 2;  // modes CA + CT, or CT alone
+  M = p.model == TrackModel::CT ? 1 : 2;  // modes CA + CT, or CT alone
   if (st.x.size() != M || st.P.size() != M || st.mu.size() != M) return false;
-  double mu[2] = {st.mu[0], M == 2 ? st.mu[1] : 0.0};
-  if (!(mu[0] >= 0.0) || !(mu[1] >= 0.0) || !std::isfinite(mu[0] + mu[1])) return false;
+  mu[0] = st.mu[0], mu[1] = M == 2 ? st.mu[1] : 0.0;
+  return mu[0] >= 0.0 && mu[1] >= 0.0 && std::isfinite(mu[0] + mu[1]);
+}
+
+bool linear_envelope(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
+                     std::size_t n, PredictionEnvelope& env, const EnvelopeProbe* probe,
+                     bool* promising) {
+  std::size_t M = 0;
+  double mu[2];
+  if (!envelope_inputs(st, p, t0_s, dt, n, M, mu)) return false;
   CaTerms ca;
   CtTerms ct;
   if (M == 2) ca = ca_terms(st.x[0], st.P[0], p.q_jerk);
@@ -333,13 +343,9 @@ bool linear_envelope(const ImmState& st, const TrackManagerParams& p, double t0_
 /// 2x2 covariance, the mixture's spread as a matrix.
 bool pairs_envelope(const ImmState& st, const TrackManagerParams& p, double t0_s, double dt,
                     std::size_t n, PredictionEnvelope& env, const EnvelopeProbe* probe) {
-  if (n == 0 || p.model == TrackModel::CA || !(dt > 0.0) || !std::isfinite(dt) ||
-      !std::isfinite(t0_s))
-    return false;
-  const std::size_t M = p.model == TrackModel::CT ? 1 : 2;  // modes CA + CT, or CT alone
-  if (st.x.size() != M || st.P.size() != M || st.mu.size() != M) return false;
-  double mu[2] = {st.mu[0], M == 2 ? st.mu[1] : 0.0};
-  if (!(mu[0] >= 0.0) || !(mu[1] >= 0.0) || !std::isfinite(mu[0] + mu[1])) return false;
+  std::size_t M = 0;
+  double mu[2];
+  if (!envelope_inputs(st, p, t0_s, dt, n, M, mu)) return false;
   CaTerms ca;
   if (M == 2) ca = ca_terms(st.x[0], st.P[0], p.q_jerk);
   if (M == 2 && !(ca.p.allFinite() && ca.v.allFinite() && ca.a.allFinite())) return false;
