@@ -12,6 +12,7 @@
 #include "noncoop_escape.hpp"
 #include "uavf_commit.hpp"
 #include "uavf_depth.hpp"
+#include "uavf_pass.hpp"
 #include "uavf_scene.hpp"
 #include "uvswarm/check.hpp"
 #include "uvswarm/obstacle_reach.hpp"
@@ -171,6 +172,8 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
         P.live.w_side * wrong_side(P, in, sc, path, k_arr + 1);
   if (P.w_clearance > 0.0)  // §5.22: no grazing of the contact radius
     e.J += P.w_clearance * clearance_shortfall(P, in, sc, path, k_arr + 1, P.clearance_m);
+  if (P.pass.w_pass > 0.0)  // §5.25: the held pass side and clearance (soft only)
+    e.J += P.pass.w_pass * held_pass_shortfall(P, in, sc, path, k_arr + 1);
   return e;
 }
 
@@ -310,6 +313,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   }
   const bool recovering = update_liveness(P.live, in.t_s, d_goal, mem.live);
   apply_right_of_way(P.live, recovering, in.self_id, sc);
+  mark_held_passes(P, in, recovering, mem.pass, sc);  // §5.25
   // §5.20: the roundabout offset of sigma_t's reference bearing and the free-flow cruise speed
   // (soft: only the ranking of braking-safe candidates); a recovery overrides both
   const FlowDecision flow = recovering ? FlowDecision{} : flow_decision(

@@ -47,6 +47,14 @@ const std::vector<Spec>& uavf_specs() {
                  "weight of the soft clearance term (docs 5.22)"),
       UAVF_PARAM("clearance_m", clearance_m, 1e-3, 100, false,
                  "clearance scale D of that term [m] (docs 5.22)"),
+      UAVF_PARAM("w_pass_side", pass.w_pass, 0, 1e3, false,
+                 "weight of the held pass side and clearance; 0 = off (docs 5.25)"),
+      UAVF_PARAM("pass_offset_m", pass.offset_m, 1e-3, 100, false,
+                 "held clearance target beyond the contact radius [m] (docs 5.25)"),
+      UAVF_PARAM("pass_engage_s", pass.engage_s, 1e-3, 60, false,
+                 "a closest approach within this time engages the held pass [s] (docs 5.25)"),
+      UAVF_PARAM("pass_cos_max", pass.cos_max, -1, 1, false,
+                 "only pairs with velocity cosine <= this engage (docs 5.25)"),
       UAVF_PARAM("sigma_scale", sigma_scale, 0, 10, false, "k in k-sigma inflation"),
       UAVF_PARAM("emergency_ttc_s", emergency_ttc_s, 0, 30, false,
                  "EmergencyStop below this time to contact [s]"),
@@ -211,6 +219,7 @@ void UavfParams::validate() const {
   profile.validate();
   flow.validate();
   speed_plan.validate();
+  pass.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

@@ -38,6 +38,7 @@ struct Scene {
   std::vector<std::vector<double>> tube_R;  ///< r_own + r_nb + margin + e_k + k·sigma_k
   std::vector<BoundingCircle> tube_bound;
   bool emergency = false;
+  const PassMemory* pass = nullptr;      ///< held passes (§5.25, uavf_pass.hpp); null: none
   mutable std::size_t hint = 0;
 };
 

@@ -24,6 +24,7 @@
 #include "uvswarm/smoothing.hpp"
 #include "uvswarm/liveness.hpp"
 #include "uvswarm/obstacles.hpp"
+#include "uvswarm/pass_side.hpp"
 #include "uvswarm/prediction.hpp"
 #include "uvswarm/prediction_envelope.hpp"
 #include "uvswarm/types.hpp"
@@ -104,6 +105,7 @@ struct PlannerMemory {
   SmoothMemory smooth;                   ///< UAVF: previous command (smoothing.hpp, §5.10)
   EmergencyMemory emergency;             ///< UAVF: Emergency neighbours (emergency_onset.hpp)
   RoundaboutMemory roundabout;           ///< UAVF: the roundabout joined (flow_gate.hpp, §5.23)
+  PassMemory pass;                       ///< UAVF: held pass sides (pass_side.hpp, §5.25)
 };
 
 /// A named parameter with its documented allowed range (inclusive).

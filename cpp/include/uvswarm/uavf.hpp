@@ -14,6 +14,7 @@
 #include "uvswarm/histogram.hpp"
 #include "uvswarm/jerk_profile.hpp"
 #include "uvswarm/liveness.hpp"
+#include "uvswarm/pass_side.hpp"
 #include "uvswarm/planner.hpp"
 #include "uvswarm/smoothing.hpp"
 #include "uvswarm/speed_plan.hpp"
@@ -61,6 +62,7 @@ struct UavfParams {
   JerkProfileParams profile;       ///< smooth candidate set tried first (jerk_profile.hpp, §5.13)
   FlowParams flow;                 ///< roundabout flow rule (flow_rule.hpp, §5.20)
   SpeedPlanParams speed_plan;      ///< speed-plan candidates (speed_plan.hpp, §5.21)
+  PassSideParams pass;             ///< held pass side and clearance (pass_side.hpp, §5.25)
   void validate() const;
 };
 
