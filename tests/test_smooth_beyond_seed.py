@@ -128,9 +128,11 @@ def test_clearance_term_bad_values_and_default_off():
 def test_clearance_term_keeps_head_on_pairs_off_the_contact_radius():
     """Two fair head-on encounters: with w_clearance 3 the pair passes wider (the cheapest
     conflict-free plan no longer grazes the inflated contact radius, where track noise flipped
-    it into conflict and back) and with less jerk; both arrive without contact."""
+    it into conflict and back) and with less jerk; both arrive without contact. Measured with
+    the pass-side rule of §5.25 off (it too keeps the pair off the contact radius)."""
+    base = {"w_pass_side": 0.0}
     for i in (0, 2):
-        off, on = _fair_run("head_on", i), _fair_run("head_on", i, {"w_clearance": 3.0})
+        off, on = _fair_run("head_on", i, base), _fair_run("head_on", i, {**base, "w_clearance": 3.0})
         assert off.success and on.success
         assert on.min_separation_m > off.min_separation_m + 1.0
         assert on.jerk_rms_mps3 < off.jerk_rms_mps3
