@@ -114,7 +114,8 @@ struct Evaluation {
 /// front of obstacles on their goal line), and a ramped turn needs to start earlier.
 constexpr double kObstacleLookahead_s = 5.0;
 
-double obstacle_contact_ahead(const UavfParams& P, const PlanInput& in, const Candidate& c) {
+double obstacle_contact_ahead(const UavfParams& P, const PlanInput& in, const Scene& sc,
+                              const Candidate& c) {
   if (!in.obstacles || in.obstacles->empty() || std::isnan(c.v_ref_mps)) return HUGE_VAL;
   const double v_pref = preferred_speed((in.goal_m - in.self.p_m).norm(), P.v_cruise_mps,
                                         P.goal_tolerance_m, in.limits);
@@ -129,7 +130,7 @@ double obstacle_contact_ahead(const UavfParams& P, const PlanInput& in, const Ca
   const Vec2 step = ghost.p_m[std::size_t(K)] - ghost.p_m[std::size_t(K - 1)];
   for (int k = K + 1; k <= K_obs; ++k) ghost.p_m[std::size_t(k)] = ghost.p_m[std::size_t(k - 1)] + step;
   const auto t = first_obstacle_contact_time(
-      ghost, in.radius_m + P.hist.safety_margin_m, *in.obstacles,
+      ghost, obstacle_contact_radius(sc, in.radius_m + P.hist.safety_margin_m), *in.obstacles,
       P.sweep_backend == 1 ? SweepBackend::FCL : SweepBackend::Analytic);
   return t ? *t * T / (double(K_obs) * dtr) : HUGE_VAL;
 }
@@ -151,7 +152,7 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
     if (!noncoop_deferrable(P, in, sc, c, e.t_nc)) return e;
     e.t_hard = HUGE_VAL;  // t_nc is in t_all: the time-to-contact term sees it
   }
-  e.t_all = std::min(e.t_all, obstacle_contact_ahead(P, in, c));
+  e.t_all = std::min(e.t_all, obstacle_contact_ahead(P, in, sc, c));
   if (!std::isnan(c.v_plan_mps)) e.t_all = speed_plan_contact(P, in, sc, path, e.t_all);  // §5.21
   if (s.prune_waivable && !std::isinf(e.t_all)) lb += P.live.w_prune;  // not free: it pays
   // goal-aware look-ahead (liveness.hpp rule 4): nothing after the arrival counts as soft
@@ -164,7 +165,8 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
                                          P.goal_tolerance_m, in.limits);
     e.t_all = std::min(e.t_all, reach_obstacle_contact(
         path.p_m.data(), K + 1, c.direction_rad, c.v_mps, v_ref, P.cand.rollout_dt_s,
-        in.radius_m + P.hist.safety_margin_m, *in.obstacles, in.goal_m, P.goal_tolerance_m));
+        obstacle_contact_radius(sc, in.radius_m + P.hist.safety_margin_m), *in.obstacles,
+        in.goal_m, P.goal_tolerance_m));
   }
   const double T = P.cand.horizon_s;
   e.J = lb + P.live.w_ttc * (1.0 - std::min(e.t_all, T) / T) +

@@ -244,6 +244,7 @@ void build_scene(const UavfParams& P, const PlanInput& in, double v_hi, PlannerM
                                           nb.radius_m + *std::max_element(extra.begin(), extra.end())));
   }
   if (in.obstacles && !in.obstacles->empty()) {
+    sc.obstacle_sd_m = in.obstacles->signed_distance(in.self.p_m);
     std::vector<WorldDisc> od;
     obstacle_discs(*in.obstacles, in.self.p_m, in.radius_m, hp.safety_margin_m, hp.rho_n_m,
                    P.obstacle_sample_m, od);
@@ -356,7 +357,7 @@ void horizon_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
     if (!coop) t_nc = std::min(t_nc, t);
   }
   if (in.obstacles && !in.obstacles->empty()) {
-    const auto t = first_obstacle_contact_time(path, ra, *in.obstacles,
+    const auto t = first_obstacle_contact_time(path, obstacle_contact_radius(sc, ra), *in.obstacles,
                                                fcl ? SweepBackend::FCL : SweepBackend::Analytic);
     if (t) t_all = std::min(t_all, *t);
   }
@@ -376,8 +377,9 @@ double braking_contact(const UavfParams& P, const PlanInput& in, const Scene& sc
                                          in.dt_s));
   }
   if (in.obstacles && !in.obstacles->empty()) {
-    const auto to = first_obstacle_contact_time(op, in.radius_m + P.brake.margin_m, *in.obstacles);
-    if (to && *to > 0.0) t = std::min(t, *to);  // already within the margin: do not freeze
+    const auto to = first_obstacle_contact_time(
+        op, obstacle_contact_radius(sc, in.radius_m + P.brake.margin_m), *in.obstacles);
+    if (to && *to > 0.0) t = std::min(t, *to);  // centre already inside: do not freeze
   }
   return t;
 }

@@ -3,6 +3,8 @@
 /// @brief Internal to the UAVF planner: the per-decision scene (histogram, sweep partners,
 /// braking tubes) and the contact checks of a candidate's roll-out and braking path
 /// (docs/algorithm.md sections 5.3-5.7). Not installed.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -38,8 +40,21 @@ struct Scene {
   std::vector<std::vector<double>> tube_R;  ///< r_own + r_nb + margin + e_k + k·sigma_k
   std::vector<BoundingCircle> tube_bound;
   bool emergency = false;
+  /// signed distance [m] of the own centre to the nearest static obstacle at t_now (+inf: none)
+  double obstacle_sd_m = HUGE_VAL;
   mutable std::size_t hint = 0;
 };
+
+/// §5.25: the contact radius against the static obstacles of a path that starts at the own
+/// position — r_m, or, when the drone already is within r_m of an obstacle, just under its
+/// present clearance (never below 0): a roll-out that goes deeper is in contact when it does,
+/// one that moves out (or turns in place) is free. Before, a start inside the margin made every
+/// roll-out "in contact at 0": the soft check could not tell out from in (a drone parked at the
+/// wall forever), and the braking check ignored the obstacle (a drone flew through it).
+inline double obstacle_contact_radius(const Scene& sc, double r_m) {
+  constexpr double kInside_m = 1e-6;  // the start sample must not count as a contact
+  return std::max(0.0, std::min(r_m, sc.obstacle_sd_m - kInside_m));
+}
 
 /// One pass over the neighbours: resample each once, feed the histogram (threatening ones,
 /// fence) and the sweep partners (those that can reach us within the horizon), plus the
