@@ -105,7 +105,12 @@ void bind_data(py::module_& m) {
       .def_readwrite("prediction", &NeighbourTrack::prediction)
       .def_readwrite("threat", &NeighbourTrack::threat)
       .def_readwrite("msg_age_s", &NeighbourTrack::msg_age_s)
-      .def_readwrite("vel_cov_m2ps2", &NeighbourTrack::vel_cov_m2ps2);
+      .def_readwrite("vel_cov_m2ps2", &NeighbourTrack::vel_cov_m2ps2)
+      .def_readwrite("uv_age_s", &NeighbourTrack::uv_age_s)  // own UV fix (docs §5.26)
+      .def_readwrite("uv_range_m", &NeighbourTrack::uv_range_m)
+      .def_readwrite("uv_bearing_rad", &NeighbourTrack::uv_bearing_rad)
+      .def_readwrite("uv_range_sigma_m", &NeighbourTrack::uv_range_sigma_m)
+      .def_readwrite("uv_bearing_sigma_rad", &NeighbourTrack::uv_bearing_sigma_rad);
 
   py::class_<PlanDiagnostics>(m, "PlanDiagnostics")
       .def_property_readonly("histogram", [](const PlanDiagnostics& d) { return to_array(d.histogram); })

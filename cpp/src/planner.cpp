@@ -126,6 +126,7 @@ void validate_plan_input(const PlanInput& in) {
       check_vec("neighbour.a_mps2", n.a_mps2);
       check_nonnegative("neighbour.radius_m", n.radius_m);
       if (!cov_ok(n.pos_cov_m2)) cov_error("neighbour.pos_cov_m2", n.pos_cov_m2);
+      validate_uv_measurement(n);
       const PredictedTrajectory& tr = n.prediction;
       if (!tr.mean_m.empty()) {
         check_finite("neighbour.prediction.t0_s", tr.t0_s);

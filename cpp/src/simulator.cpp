@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "uvswarm/check.hpp"
+#include "uvswarm/close_range.hpp"
 #include "uvswarm/degraded_mode.hpp"
 #include "uvswarm/faults.hpp"
 #include "uvswarm/fence.hpp"
@@ -101,6 +102,7 @@ struct Agent {
   std::vector<NeighbourTrack> tracks_out;
   std::vector<PredictedTrajectory> spare_predictions;  ///< last step's buffers, reused
   std::vector<int> seen;
+  std::vector<RangeBearingMeasurement> uv_now;  ///< this step's own UV fixes, ids ascending
   PredictionEnvelope envelope;          ///< scratch of skip_far_horizon
   std::uint64_t horizons_skipped = 0;   ///< predictions left empty (skip_far_horizon)
   detail::PhaseTimes prof;  ///< per-phase time (SimConfig::profile_phases)
@@ -281,6 +283,7 @@ void Simulator::Impl::sense(std::size_t i, Agent& a, std::mt19937_64& rng) {
             [&](int x, int y) { return cfg.drones[x].id < cfg.drones[y].id; });
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   a.seen.clear();
+  a.uv_now.clear();
   const bool i_ranges = broadcast.fault(i) != TransceiverFault::NoRanging;
   for (int j : a.neighbours) {
     const DroneConfig& dj = cfg.drones[j];
@@ -299,6 +302,7 @@ void Simulator::Impl::sense(std::size_t i, Agent& a, std::mt19937_64& rng) {
     if (z) {
       detail::PhaseTimer tt(cfg.profile_phases, a.prof, detail::kTracking);
       a.tracks.update_range_bearing(*z);
+      a.uv_now.push_back(*z);
     }
     // Non-cooperative drones carry a UV beacon (they can be ranged) but never broadcast.
     const auto& out = broadcast.outgoing(static_cast<std::size_t>(j));
@@ -455,6 +459,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     if (degraded && dist_m <= cfg.zones.R2_m) slow = true;
     const auto lm = a.last_msg_s.find(id);
     if (lm != a.last_msg_s.end()) nt.msg_age_s = std::max(0.0, t_s - lm->second);
+    set_uv_fix(a.uv_now, t_s, nt);  // §5.26: the close-range rule reads the measurement
     auto prev = a.threats.find(id);
     const ThreatState before = prev == a.threats.end() ? ThreatState::Safe : prev->second;
     bool skipped = false;

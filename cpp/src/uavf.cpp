@@ -138,6 +138,7 @@ Evaluation evaluate(const UavfParams& P, const PlanInput& in, const Scene& sc, c
                     double lb, SampledPath& path, std::vector<Vec2>& own) {
   Evaluation e;
   const Candidate& c = s.c;
+  if (closes_measured_distance(sc.close, in, c.v_mps, c.omega_cmd_radps)) return e;  // §5.26
   if (P.brake.enabled) {
     own_braking_path(in.self, c.v_mps, c.omega_cmd_radps, 0.0, in.dt_s, in.limits, sc.n_brake,
                      own.data());
@@ -242,6 +243,7 @@ std::size_t braking_fallback(const UavfParams& P, const PlanInput& in, const Sce
   for (std::size_t i = 0; i < cands.size() && (at_rest || cands[i].v_mps == v_lo); ++i) {
     const double w = cands[i].omega_cmd_radps;  // the first period's turn rate
     const double v = cands[i].v_mps;
+    if (closes_measured_distance(sc.close, in, v, w)) continue;  // §5.26 (v = 0 never does)
     own_braking_path(in.self, v, w, w, in.dt_s, in.limits, sc.n_brake, own.data());
     double t = braking_contact(P, in, sc, own);
     own_braking_path(in.self, v, w, w, dtr, in.limits, K + 1, hp.p_m.data());
@@ -294,6 +296,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   const double v_hi = cands.back().v_mps;
   Scene sc;
   build_scene(P, in, v_hi, mem, sc);
+  sc.close = close_range_set(P.close, in);  // §5.26: the measured close neighbours at rest
   out.diag.histogram = sc.H;
   out.diag.blocked = sc.masked;
   out.diag.replanned = sc.emergency;
@@ -406,6 +409,7 @@ PlanOutput UavfPlanner::plan(const PlanInput& in, PlannerMemory& mem) const {
   const Scored& c = chosen == -2 ? cont : sc_c[std::size_t(chosen)];
   double v = c.c.v_mps, w = c.c.omega_cmd_radps;  // the profile's first step
   saturate_command(in.limits, in.self.v_mps, in.dt_s, v, w);
+  close_range_turn(sc.close, in, g.beta_t, v, w);  // §5.26: at rest, turn to where it may move
   out.v_cmd_mps = v;
   out.omega_cmd_radps = w;
   update_smooth_memory(mem.smooth, in.t_s, in.self.v_mps, v, in.dt_s);

@@ -80,6 +80,16 @@ const std::vector<Spec>& uavf_specs() {
                  "free [s], 0 = always hard (docs 5.22)"),
       UAVF_PARAM("noncoop_horizon_s", brake.noncoop_horizon_s, 0, 60, false,
                  "look-ahead of that hard check, own roll-out continued straight [s]"),
+      UAVF_PARAM("close_range", close.enabled, 0, 1, true,
+                 "1: at rest never close the measured distance to a close neighbour (docs 5.26)"),
+      UAVF_PARAM("close_band_min_m", close.band_min_m, 0, 10, false,
+                 "close-range rule: smallest band of the measured gap [m]"),
+      UAVF_PARAM("close_band_max_m", close.band_max_m, 0, 10, false,
+                 "close-range rule: largest band (caps the track's part) [m]"),
+      UAVF_PARAM("close_k_sigma", close.k_sigma, 0, 10, false,
+                 "close-range rule: k of the track's sigma in the band"),
+      UAVF_PARAM("close_k_bearing", close.k_bearing, 0, 10, false,
+                 "close-range rule: k of the measurement's bearing and range sigma"),
       UAVF_PARAM("w_ttc", live.w_ttc, 0, 1e3, false, "weight of the time-to-contact term"),
       UAVF_PARAM("w_side", live.w_side, 0, 1e3, false, "weight of passing on the wrong side"),
       UAVF_PARAM("side_conflict_m", live.side_conflict_m, 0, 100, false,
@@ -211,6 +221,7 @@ void UavfParams::validate() const {
   profile.validate();
   flow.validate();
   speed_plan.validate();
+  close.validate();
 }
 
 UavfPlanner::UavfPlanner(const UavfParams& p) : p_(p) { p_.validate(); }

@@ -38,6 +38,7 @@ struct Scene {
   std::vector<std::vector<double>> tube_R;  ///< r_own + r_nb + margin + e_k + k·sigma_k
   std::vector<BoundingCircle> tube_bound;
   bool emergency = false;
+  CloseRangeSet close;  ///< close-range rule at rest (close_range.hpp, §5.26)
   mutable std::size_t hint = 0;
 };
 

@@ -45,6 +45,14 @@ struct NeighbourTrack {
   /// only: non-cooperative, or no link yet). UAVF's braking check treats a neighbour as
   /// cooperative only while this is at most `coop_msg_age_s`.
   double msg_age_s = HUGE_VAL;
+  /// The own UV range+bearing measurement of this neighbour (close_range.hpp, docs §5.26):
+  /// its age [s] (+inf = none; the simulator sets 0 for a measurement of this period), range
+  /// [m], world-frame bearing from the own position [rad] and their 1-sigma errors.
+  double uv_age_s = HUGE_VAL;
+  double uv_range_m = 0.0;
+  double uv_bearing_rad = 0.0;
+  double uv_range_sigma_m = 0.0;
+  double uv_bearing_sigma_rad = 0.0;
 };
 
 /// Input of one planning decision.

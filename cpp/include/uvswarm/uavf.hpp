@@ -8,6 +8,7 @@
 /// k-sigma position uncertainty) and the static obstacles.
 #include "uvswarm/braking.hpp"
 #include "uvswarm/candidates.hpp"
+#include "uvswarm/close_range.hpp"
 #include "uvswarm/commitment.hpp"
 #include "uvswarm/cost.hpp"
 #include "uvswarm/flow_rule.hpp"
@@ -61,6 +62,7 @@ struct UavfParams {
   JerkProfileParams profile;       ///< smooth candidate set tried first (jerk_profile.hpp, §5.13)
   FlowParams flow;                 ///< roundabout flow rule (flow_rule.hpp, §5.20)
   SpeedPlanParams speed_plan;      ///< speed-plan candidates (speed_plan.hpp, §5.21)
+  CloseRangeParams close;          ///< close-range rule at rest (close_range.hpp, §5.26)
   void validate() const;
 };
 
