@@ -36,7 +36,7 @@ namespace uvswarm {
 
 struct CloseRangeParams {
   int enabled = 1;            ///< 1 on, 0 off, {0, 1}
-  double band_min_m = 0.5;    ///< smallest band b_j [m], [0, 10]
+  double band_min_m = 0.25;   ///< smallest band b_j [m], [0, 10]
   double band_max_m = 1.5;    ///< largest band b_j (caps the track's part) [m], [band_min, 10]
   double k_sigma = 2.0;       ///< k_σ of the track's errors in the band, [0, 10]
   double k_bearing = 2.0;     ///< k_β of the bearing margin and k_ρ of the range, [0, 10]
