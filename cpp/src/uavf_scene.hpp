@@ -43,6 +43,7 @@ struct Scene {
   const PassMemory* pass = nullptr;      ///< held passes (§5.25, uavf_pass.hpp); null: none
   /// signed distance [m] of the own centre to the nearest static obstacle at t_now (+inf: none)
   double obstacle_sd_m = HUGE_VAL;
+  CloseRangeSet close;  ///< close-range rule at rest (close_range.hpp, §5.26)
   mutable std::size_t hint = 0;
 };
 

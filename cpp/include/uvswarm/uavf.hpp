@@ -8,6 +8,7 @@
 /// k-sigma position uncertainty) and the static obstacles.
 #include "uvswarm/braking.hpp"
 #include "uvswarm/candidates.hpp"
+#include "uvswarm/close_range.hpp"
 #include "uvswarm/commitment.hpp"
 #include "uvswarm/cost.hpp"
 #include "uvswarm/flow_rule.hpp"
@@ -63,6 +64,7 @@ struct UavfParams {
   FlowParams flow;                 ///< roundabout flow rule (flow_rule.hpp, §5.20)
   SpeedPlanParams speed_plan;      ///< speed-plan candidates (speed_plan.hpp, §5.21)
   PassSideParams pass;             ///< held pass side and clearance (pass_side.hpp, §5.25)
+  CloseRangeParams close;          ///< close-range rule at rest (close_range.hpp, §5.26)
   void validate() const;
 };
 
