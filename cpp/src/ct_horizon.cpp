@@ -3,6 +3,7 @@
 #include "uvswarm/ct_horizon.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "uvswarm/ct_model.hpp"
 #include "uvswarm/ukf.hpp"
@@ -22,12 +23,19 @@ struct SigmaSoA {
 /// form in a loop without branches, which vectorises, its series where it takes it), p += S1 v0 + S2 a0, v = R(theta)(v0 + T a0), a = R(theta) a0, then a *= f_a,
 /// omega *= f_w. The sines and cosines from libm, so the result is the generic horizon's bit
 /// for bit.
-void flow(SigmaSoA& X, double T, double f_a, double f_w) {
-  double th[kS], c[kS], s[kS];
+/// rep[i] <= i is the first sigma point whose turn rate has the bits of point i's (sixth pass):
+/// its angle, sine and cosine are then the same numbers, computed once.
+void flow(SigmaSoA& X, const int* rep, double T, double f_a, double f_w) {
+  double th[kS], c[kS] = {}, s[kS] = {};  // (rep[i] <= i: every entry is written below)
   for (int i = 0; i < kS; ++i) th[i] = X.w[i] * T;
   for (int i = 0; i < kS; ++i) {
-    c[i] = std::cos(th[i]);
-    s[i] = std::sin(th[i]);
+    if (rep[i] == i) {
+      c[i] = std::cos(th[i]);
+      s[i] = std::sin(th[i]);
+    } else {
+      c[i] = c[rep[i]];
+      s[i] = s[rep[i]];
+    }
   }
   // turn_integrals (ct_model.hpp): the closed form for every point (an unconditional loop
   // vectorises), then the Taylor series of turn_integrals itself where |theta| < 1e-3
@@ -83,11 +91,23 @@ void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f
     X.ay[i] = S(5, i);
     X.w[i] = S(6, i);
   }
+  // Points with bitwise-equal turn rates stay equal (every flow multiplies by the same f_w):
+  // their sines and cosines are shared (issue 10, sixth pass; ω uncorrelated with a column of
+  // the Cholesky factor gives such pairs). Bits, not ==: +0 and -0 have different sines.
+  int rep[kS];
+  for (int i = 0; i < kS; ++i) {
+    rep[i] = i;
+    for (int j = 0; j < i; ++j)
+      if (std::memcmp(&X.w[j], &X.w[i], sizeof(double)) == 0) {
+        rep[i] = j;
+        break;
+      }
+  }
   mean_m.resize(n);
   cov_m2.resize(n);
   mean_v.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0) flow(X, dt_s, f_a, f_w);
+    if (k > 0) flow(X, rep, dt_s, f_a, f_w);
     // the moments as horizon.hpp accumulates them with Eigen (m += Wm_i x_i from zero;
     // c += (Wc_i d) d^T, entry (r, s) = (Wc_i d_r) d_s; then (c + c^T) / 2), scalar
     double m0 = 0.0, m1 = 0.0, u0 = 0.0, u1 = 0.0;

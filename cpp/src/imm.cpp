@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "uvswarm/range_bearing_memo.hpp"
+
 namespace uvswarm {
 
 /// IMM time update by dt with transition matrix Pi (M x M, rows sum to 1). Transactional.
@@ -80,7 +82,8 @@ double imm_update_impl(ImmState& s, const Eigen::Matrix<double, M, 1>& z,
   double ll_max = -HUGE_VAL;
   for (std::size_t j = 0; j < K; ++j) {
     UnscentedKalmanFilter<7> f(s.x[j], s.P[j], sp);
-    const double nis = f.update(z, R, model);
+    const Meas mode_model = model;  // a fresh copy per mode (RangeBearingMemo2's memo)
+    const double nis = f.update(z, R, mode_model);
     ll[j] = -0.5 * (nis + f.last_log_det_S() + double(M) * std::log(kTwoPi));
     ll_max = std::max(ll_max, ll[j]);
     out.x[j] = f.x();
@@ -110,7 +113,8 @@ double imm_update(ImmState& s, const Eigen::Vector4d& z, const Eigen::Matrix4d& 
 }
 double imm_update(ImmState& s, const Vec2& z, const Mat2& R, const RangeBearingModel<2>& model,
                   const SigmaPointParams& sp) {
-  return imm_update_impl(s, z, R, model, sp);
+  // bitwise model's update; the centre's repeated trig computed once (range_bearing_memo.hpp)
+  return imm_update_impl(s, z, R, RangeBearingMemo2(model.observer_m), sp);
 }
 double imm_update(ImmState& s, const Eigen::Matrix<double, 1, 1>& z,
                   const Eigen::Matrix<double, 1, 1>& R, const RangeModel<2>& model,

@@ -182,7 +182,8 @@ struct Simulator::Impl {
   void noncooperative_command(std::size_t i, Agent& a);
   void check_horizon_predictions(std::size_t i, Agent& a);
   const AnnouncedIntent* fresh_intent(const Agent& a, int id, double t_s) const;
-  void predict_neighbour(const Agent& a, int id, double t_s, PredictedTrajectory& out) const;
+  void predict_neighbour(const Agent& a, int id, const TrackEstimate& est, double t_s,
+                         PredictedTrajectory& out) const;
   bool skip_far_horizon(Agent& a, const PlanInput& in, const TrackEstimate& est,
                         const PredictedTrajectory& self_pred, NeighbourTrack& nt) const;
   void phase2(std::size_t i);
@@ -373,14 +374,15 @@ const AnnouncedIntent* Simulator::Impl::fresh_intent(const Agent& a, int id, dou
 
 /// Neighbour id's trajectory over the horizon: along its announced primitive while the intent
 /// is fresh (predictor "intent"), else from its track's model.
-void Simulator::Impl::predict_neighbour(const Agent& a, int id, double t_s,
-                                        PredictedTrajectory& out) const {
+void Simulator::Impl::predict_neighbour(const Agent& a, int id, const TrackEstimate& est,
+                                        double t_s, PredictedTrajectory& out) const {
   if (const AnnouncedIntent* ai = fresh_intent(a, id, t_s)) {
     out = predict_along_intent(ai->p_m, ai->heading_rad, ai->t_msg_s, ai->intent, cfg.intent,
                                t_s, cfg.horizon_s, cfg.dt_s);
     return;
   }
-  a.tracks.predict_trajectory_into(id, t_s, cfg.horizon_s, cfg.dt_s, out);  // reuses out's buffers
+  // est = a.tracks.estimate(id, t_s), computed once (reuses out's buffers)
+  a.tracks.predict_trajectory_into(id, est, t_s, cfg.horizon_s, cfg.dt_s, out);
 }
 
 /// Issue 10 (docs/algorithm.md "Performance, fourth pass"): a CT / IMM track's horizon is not
@@ -461,7 +463,7 @@ void Simulator::Impl::assess_and_plan(std::size_t i, Agent& a) {
     {
       detail::PhaseTimer tp(cfg.profile_phases, a.prof, detail::kPrediction);
       skipped = thin && before == ThreatState::Safe && skip_far_horizon(a, in, est, self_pred, nt);
-      if (!skipped) predict_neighbour(a, id, t_s, nt.prediction);
+      if (!skipped) predict_neighbour(a, id, est, t_s, nt.prediction);
     }
     // Safe and provably staying Safe (closest approach > R2, reachability.hpp): the sweep is
     // skipped, the state is what assess_threat would return.

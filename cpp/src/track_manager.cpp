@@ -529,8 +529,14 @@ PredictedTrajectory TrackManager::predict_trajectory(int id, double t_s, double 
 
 void TrackManager::predict_trajectory_into(int id, double t_s, double horizon_s,
                                            double dt_s, PredictedTrajectory& out) const {
+  prediction_sample_count(horizon_s, dt_s);  // the horizon is checked first, as before
+  predict_trajectory_into(id, estimate(id, t_s), t_s, horizon_s, dt_s, out);
+}
+
+void TrackManager::predict_trajectory_into(int id, const TrackEstimate& e, double t_s,
+                                           double horizon_s, double dt_s,
+                                           PredictedTrajectory& out) const {
   const std::size_t n = prediction_sample_count(horizon_s, dt_s);  // capped: no bad_alloc
-  const TrackEstimate e = estimate(id, t_s);
   if (!e.turn.empty()) {
     turn_track_trajectory_into(e.turn, horizon_params(id, t_s), t_s, horizon_s, dt_s, out);
     return;

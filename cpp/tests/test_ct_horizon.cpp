@@ -67,6 +67,46 @@ int main() {
   EXPECT_TRUE(cases == 400);
   EXPECT_TRUE(mismatches == 0);
   if (mismatches) std::cerr << mismatches << " of " << cases << " cases differ\n";
+  // Sixth pass: sigma points with bitwise-equal turn rates share their sines and cosines.
+  // A turn rate uncorrelated with some state components (a new track; P's row 6 zero there)
+  // gives such points; also omega = -0 at the centre (its +-0 columns have other bits).
+  int dup_cases = 0, dup_mismatches = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Vec7 x;
+    for (int i = 0; i < 7; ++i) x(i) = 20.0 * g(rng);
+    x(6) = trial % 5 == 0 ? -0.0 : trial % 5 == 1 ? 1e-4 * g(rng) : 1.5 * g(rng);
+    // P = B B^T, B lower triangular with B(6, j) = 0 for j < m: omega is uncorrelated with
+    // components 0..m-1, so the Cholesky factor's row 6 is exactly zero in those columns
+    Eigen::Matrix<double, 7, 7> B = Eigen::Matrix<double, 7, 7>::Zero();
+    for (int i = 0; i < 7; ++i) {
+      for (int j = 0; j < i; ++j) B(i, j) = g(rng);
+      B(i, i) = 0.2 + std::abs(g(rng));
+    }
+    const int m = 1 + trial % 6;
+    for (int j = 0; j < m; ++j) B(6, j) = 0.0;
+    Mat7 P = std::pow(10.0, -3.0 + 4.0 * u(rng)) * (B * B.transpose()) + 1e-6 * Mat7::Identity();
+    if (trial % 5 == 1) {
+      P.row(6) *= 1e-5;
+      P.col(6) *= 1e-5;
+    }
+    P = symmetrised(P);
+    const UnscentedKalmanFilter<7> ukf(x, P);
+    const auto S = ukf.sigma_points(x, P);
+    int same = 0;
+    for (int i = 1; i < 15; ++i) same += std::memcmp(&S(6, i), &S(6, 0), sizeof(double)) == 0;
+    dup_cases += same > 0;
+    const double f_a = std::exp(-u(rng)), f_w = trial % 3 == 0 ? 1.0 : std::exp(-u(rng));
+    const double dt = 0.01 + 0.3 * u(rng);
+    const std::size_t n = std::size_t(2 + trial % 40);
+    std::vector<Vec2> m0, v0, m1, v1;
+    std::vector<Mat2> c0, c1;
+    reference(x, P, f_a, f_w, dt, n, m0, c0, v0);
+    ct_mode_position_horizon(x, P, f_a, f_w, dt, n, m1, c1, v1);
+    if (!(same_bits(m0, m1) && same_bits(c0, c1) && same_bits(v0, v1))) ++dup_mismatches;
+  }
+  EXPECT_TRUE(dup_cases >= 150);  // the shared-trig path is exercised
+  EXPECT_TRUE(dup_mismatches == 0);
+  if (dup_mismatches) std::cerr << dup_mismatches << " of 200 shared-turn-rate cases differ\n";
   // outputs are resized, not appended to
   std::vector<Vec2> m(50, Vec2(1, 1)), v;
   std::vector<Mat2> c(3);

@@ -129,6 +129,10 @@ class TrackManager {
   /// Same into `out`, reusing its buffers (no allocation once their capacity suffices; issue 10).
   void predict_trajectory_into(int id, double t_s, double horizon_s, double dt_s,
                                PredictedTrajectory& out) const;
+  /// Same from `est`, which must be estimate(id, t_s) (the caller has it: the simulator's
+  /// threat loop; issue 10, sixth pass: the estimate was computed twice). Bitwise the above.
+  void predict_trajectory_into(int id, const TrackEstimate& est, double t_s, double horizon_s,
+                               double dt_s, PredictedTrajectory& out) const;
 
   // --- added by the ukf work (see docs/algorithm.md section 4, "Out-of-sequence data") ---
   /// Measurements not applied: older than max_msg_age_s behind the track time, older than the
