@@ -336,8 +336,12 @@ void horizon_contact(const UavfParams& P, const PlanInput& in, const Scene& sc,
         extend_straight(path, sc.nb_paths[j].p_m.size(), ext);
         ext_built = true;
       }
-      const double t = analytic_contact(ext, ra + sc.nb_radius[j], sc.nb_paths[j], sc.nb_extra[j],
-                                        HUGE_VAL);
+      // issue 10, sixth pass: a contact in a segment starting after max(t_all, t_nc) lowers
+      // neither (as below); the 1e-9 margin keeps that true through the limit's rounding
+      const double t_lim = std::max(t_all, t_nc);
+      const double t = analytic_contact(
+          ext, ra + sc.nb_radius[j], sc.nb_paths[j], sc.nb_extra[j],
+          t_lim + 1e-9 * (std::abs(t_lim) + std::abs(ext.t0_s) + ext.dt_s));
       t_nc = std::min(t_nc, t);
       t_all = std::min(t_all, t);
       continue;
