@@ -2,6 +2,7 @@
 /// @brief The CT mode's unscented horizon in structure-of-arrays form (ct_horizon.hpp).
 #include "uvswarm/ct_horizon.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -25,16 +26,26 @@ struct SigmaSoA {
 /// for bit.
 /// rep[i] <= i is the first sigma point whose turn rate has the bits of point i's (sixth pass):
 /// its angle, sine and cosine are then the same numbers, computed once.
+/// rep null: every turn rate differs (the common case keeps its plain loop).
 void flow(SigmaSoA& X, const int* rep, double T, double f_a, double f_w) {
-  double th[kS], c[kS] = {}, s[kS] = {};  // (rep[i] <= i: every entry is written below)
+  double th[kS], c[kS], s[kS];
   for (int i = 0; i < kS; ++i) th[i] = X.w[i] * T;
-  for (int i = 0; i < kS; ++i) {
-    if (rep[i] == i) {
+  if (!rep) {
+    for (int i = 0; i < kS; ++i) {
       c[i] = std::cos(th[i]);
       s[i] = std::sin(th[i]);
-    } else {
-      c[i] = c[rep[i]];
-      s[i] = s[rep[i]];
+    }
+  } else {
+    std::fill(c, c + kS, 0.0);  // (rep[i] <= i: every entry is written below)
+    std::fill(s, s + kS, 0.0);
+    for (int i = 0; i < kS; ++i) {
+      if (rep[i] == i) {
+        c[i] = std::cos(th[i]);
+        s[i] = std::sin(th[i]);
+      } else {
+        c[i] = c[rep[i]];
+        s[i] = s[rep[i]];
+      }
     }
   }
   // turn_integrals (ct_model.hpp): the closed form for every point (an unconditional loop
@@ -95,19 +106,22 @@ void ct_mode_position_horizon(const Vec7& x, const Mat7& P, double f_a, double f
   // their sines and cosines are shared (issue 10, sixth pass; ω uncorrelated with a column of
   // the Cholesky factor gives such pairs). Bits, not ==: +0 and -0 have different sines.
   int rep[kS];
+  bool shared = false;
   for (int i = 0; i < kS; ++i) {
     rep[i] = i;
     for (int j = 0; j < i; ++j)
       if (std::memcmp(&X.w[j], &X.w[i], sizeof(double)) == 0) {
         rep[i] = j;
+        shared = true;
         break;
       }
   }
+  const int* rep_or_null = shared ? rep : nullptr;
   mean_m.resize(n);
   cov_m2.resize(n);
   mean_v.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0) flow(X, rep, dt_s, f_a, f_w);
+    if (k > 0) flow(X, rep_or_null, dt_s, f_a, f_w);
     // the moments as horizon.hpp accumulates them with Eigen (m += Wm_i x_i from zero;
     // c += (Wc_i d) d^T, entry (r, s) = (Wc_i d_r) d_s; then (c + c^T) / 2), scalar
     double m0 = 0.0, m1 = 0.0, u0 = 0.0, u1 = 0.0;
