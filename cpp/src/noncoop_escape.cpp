@@ -19,7 +19,11 @@ bool noncoop_escape_exists(const UavfParams& P, const PlanInput& in, const Scene
                            const Candidate& c) {
   const int K = P.cand.n_steps();
   const double dtr = P.cand.rollout_dt_s;
-  SampledPath path{0.0, dtr, std::vector<Vec2>(std::size_t(K + 1))};
+  // per-thread scratch: every sample 0..K is written below (no heap allocation per call)
+  thread_local SampledPath path;
+  path.t0_s = 0.0;
+  path.dt_s = dtr;
+  path.p_m.resize(std::size_t(K + 1));
   // the candidate's first step (the command that is flown), then the escape
   const DroneState s1 = arc_step(in.self, c.v_mps, c.omega_cmd_radps, dtr);
   for (double turn_s : kEscapeTurn_s) {
