@@ -144,17 +144,6 @@ struct ModeSample {
   double e = 0.0, lam = 0.0;
 };
 
-ModeSample ca_sample(const CaTerms& c, const TimeFns& tf, double tau, std::size_t k) {
-  const double g = tf.g[k];
-  ModeSample s;
-  s.ref = c.p + tau * c.v + g * c.a;
-  const Mat2 C = c.P00 + tau * c.P01 + g * c.P02 + (tau * tau) * c.P11 + (tau * g) * c.P12 +
-                 (g * g) * c.P22;
-  const double q = c.q_jerk * tf.q5[k];
-  s.lam = std::max(C(0, 0), C(1, 1)) + q + std::abs(0.5 * (C(0, 1) + C(1, 0)));  // Gershgorin
-  return s;
-}
-
 /// The CT mode at tau (imm_reach.hpp): every sigma point is p_i + tau v_i + I_B a_i (its flow
 /// without rotation: in the co-rotating frame its velocity is v_i + B a_i) plus eps_i, the
 /// rotation's share, |eps_i| <= |omega_i| (|v_i| I_A + |a_i| I_AB). The covariance
@@ -208,6 +197,16 @@ CaSample ca_exact(const CaTerms& c, const TimeFns& tf, double tau, std::size_t k
   s.c00 = C(0, 0) + q;
   s.c11 = C(1, 1) + q;
   s.c01 = 0.5 * (C(0, 1) + C(1, 0));
+  return s;
+}
+
+/// The CA mode as a ModeSample: its exact mean, no radius, and the Gershgorin bound
+/// max(c00, c11) + |c01| on lambda_max (cheap; the pairs' envelope uses ca_exact itself).
+ModeSample ca_sample(const CaTerms& c, const TimeFns& tf, double tau, std::size_t k) {
+  const CaSample x = ca_exact(c, tf, tau, k);
+  ModeSample s;
+  s.ref = x.ref;
+  s.lam = std::max(x.c00, x.c11) + std::abs(x.c01);
   return s;
 }
 
